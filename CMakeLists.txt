@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.20)
+project(houle VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=native")
+
+option(HOULE_BUILD_TESTS "Build the unit and regression tests" ON)
+option(HOULE_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# Version and git revision, recorded in run.json.
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE HOULE_GIT_REVISION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT HOULE_GIT_REVISION)
+  set(HOULE_GIT_REVISION "unknown")
+endif()
+configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/houle/version.hpp @ONLY)
+
+set(HOULE_WARNINGS -Wall -Wextra -Wpedantic)
+
+# The library: everything but the command-line front end.
+file(GLOB_RECURSE HOULE_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER HOULE_LIB_SOURCES EXCLUDE REGEX "/src/app/")
+add_library(houle_lib STATIC ${HOULE_LIB_SOURCES})
+target_include_directories(houle_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_compile_options(houle_lib PRIVATE ${HOULE_WARNINGS})
+target_link_libraries(houle_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt
+  nlohmann_json::nlohmann_json)
+
+file(GLOB HOULE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(houle ${HOULE_APP_SOURCES})
+target_compile_options(houle PRIVATE ${HOULE_WARNINGS})
+target_link_libraries(houle PRIVATE houle_lib CLI11::CLI11)
+
+if(HOULE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB HOULE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_executable(houle_tests ${HOULE_TEST_SOURCES})
+  target_compile_options(houle_tests PRIVATE ${HOULE_WARNINGS})
+  target_link_libraries(houle_tests PRIVATE houle_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(houle_tests PRIVATE
+    HOULE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HOULE_BINARY="$<TARGET_FILE:houle>")
+  add_dependencies(houle_tests houle)
+  gtest_discover_tests(houle_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+if(HOULE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB HOULE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  add_executable(houle_bench ${HOULE_BENCH_SOURCES})
+  target_compile_options(houle_bench PRIVATE ${HOULE_WARNINGS})
+  target_link_libraries(houle_bench PRIVATE houle_lib benchmark::benchmark)
+endif()

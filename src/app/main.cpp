@@ -1,0 +1,124 @@
+// houle: the command-line front end. Exit codes: 0 done, 2 bad input, 3 numerical blow-up,
+// 4 input/output failure.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include "app/progress.hpp"
+#include "houle/version.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case_file.hpp"
+#include "sim/case_setup.hpp"
+#include "sim/runner.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitBlowUp = 3;
+constexpr int kExitIo = 4;
+
+void print_warnings(const houle::CaseConfig& c) {
+  for (const auto& w : houle::case_warnings(c)) fmt::print(stderr, "warning: {}\n", w);
+}
+
+/// Particle count and initial time step estimate, for `houle check`.
+template <int D> void describe_case(const houle::CaseConfig& c) {
+  auto solver = houle::make_solver<D>(c);
+  const auto& o = solver.options();
+  solver.compute_rates(0.0);
+  double max_a = 0.0, max_u = 0.0;
+  for (std::size_t i = 0; i < solver.particles().size(); ++i) {
+    max_a = std::max(max_a, houle::norm(solver.acceleration()[i]));
+    max_u = std::max(max_u, houle::norm(solver.particles().vel[i]));
+  }
+  const double dt = std::min(houle::adaptive_time_step(o.limits, o.eps, o.c0, max_u, max_a), o.dt_max);
+  const double steps = std::ceil(c.simulation.t_end / dt);
+  const double pairs_per_step = static_cast<double>(solver.pair_interactions());
+  // A rough cost model: about 3e7 pair interactions per second and thread for the full stage.
+  const double stages = c.simulation.integrator == "rk3" ? 3.0 : 2.0;
+  const double seconds = steps * stages * pairs_per_step / (3e7 * omp_get_max_threads());
+  fmt::print("case {}: {}D, valid\n", c.source, D);
+  fmt::print("  fluid particles   {}\n", solver.particles().size());
+  fmt::print("  ghost particles   {} (at t = 0)\n", solver.max_ghosts());
+  fmt::print("  dx = {} m, eps = {:.6g} m, support 3 eps = {:.6g} m\n", o.dx, o.eps, 3 * o.eps);
+  fmt::print("  c0 = {:.4g} m/s, water depth H = {:.4g} m\n", o.c0, houle::water_depth(c));
+  fmt::print("  neighbours per particle {:.1f}\n",
+             pairs_per_step / static_cast<double>(std::max<std::size_t>(1, solver.particles().size())));
+  fmt::print("  initial dt = {:.3e} s, about {:.0f} steps to t_end = {} s\n", dt, steps,
+             c.simulation.t_end);
+  fmt::print("  estimated run time {} on {} threads\n",
+             houle::app::ProgressReporter::format_seconds(seconds), omp_get_max_threads());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"houle: weakly compressible SPH for free-surface flows and wave impacts.\n"
+               "Run `houle run CASE.toml` to simulate a case, `houle check CASE.toml` to validate one."};
+  app.set_version_flag("--version", std::string("houle ") + houle::kVersion + " (" +
+                                        houle::kGitRevision + ")");
+  app.require_subcommand(1);
+
+  std::string case_path, out_dir;
+  std::vector<std::string> overrides;
+  int threads = 0;
+
+  auto* run = app.add_subcommand("run", "Run a case and write its results");
+  run->add_option("case", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out,-o", out_dir, "Output folder (default: [output] dir of the case)");
+  run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)");
+  run->add_option("--set", overrides, "Override a case key: section.key=value (repeatable)")
+      ->take_all();
+
+  auto* check = app.add_subcommand("check", "Validate a case and estimate its cost");
+  check->add_option("case", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  check->add_option("--set", overrides, "Override a case key: section.key=value")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  if (threads > 0) omp_set_num_threads(threads);
+
+  houle::CaseConfig config;
+  try {
+    config = houle::load_case(case_path, overrides);
+  } catch (const houle::CaseError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  print_warnings(config);
+
+  try {
+    if (check->parsed()) {
+      if (config.simulation.dimension == 2) describe_case<2>(config);
+      else describe_case<3>(config);
+      return 0;
+    }
+    houle::RunOptions opt;
+    opt.out_dir = out_dir.empty() ? config.output.dir : out_dir;
+    opt.case_path = case_path;
+    opt.on_progress = houle::app::ProgressReporter(isatty(STDERR_FILENO) != 0);
+    fmt::print(stderr, "houle {}: running {} into {}/ on {} threads\n", houle::kVersion, case_path,
+               opt.out_dir.string(), omp_get_max_threads());
+    const houle::RunSummary s = houle::run_case(config, opt);
+    fmt::print("done: {} particles, {} steps, t = {:.4g} s in {} ({:.2f} Mparticle-steps/s); "
+               "wall crossings {}\nresults in {}/ (particles.pvd opens in ParaView)\n",
+               s.fluid_particles, s.steps, s.simulated_time,
+               houle::app::ProgressReporter::format_seconds(s.wall_seconds),
+               1e-6 * static_cast<double>(s.fluid_particles * s.steps) / std::max(s.wall_seconds, 1e-9),
+               s.wall_crossings, s.out_dir.string());
+    return 0;
+  } catch (const houle::BlowUp& e) {
+    fmt::print(stderr, "\nerror: {}\nthe outputs written before the blow-up are intact in {}/\n",
+               e.what(), out_dir.empty() ? config.output.dir : out_dir);
+    return kExitBlowUp;
+  } catch (const houle::IoError& e) {
+    fmt::print(stderr, "\nerror: {}\n", e.what());
+    return kExitIo;
+  }
+}

@@ -1,0 +1,91 @@
+#pragma once
+// Ghost particles for slip walls (scheme.md 3). Every fluid particle closer than the kernel
+// support to a wall gets its mirror image across the wall; a particle near several walls also gets
+// the mirrors of its mirrors (a 2D corner: 3 ghosts; a 3D corner: 7). Ghosts carry the mass of
+// their source, the mirrored normal velocity (relative to the wall) and, by default, the
+// hydrostatically corrected density rho_g = rho_i + (rho0 / c0^2) (g - a_w) . (x_g - x_i).
+#include <cstdint>
+#include <vector>
+
+#include "boundary/wall.hpp"
+#include "core/particles.hpp"
+
+namespace houle {
+
+template <int D> struct GhostSet {
+  std::vector<Vec<D>> pos, vel;
+  std::vector<double> rho, mass;
+  std::vector<std::uint32_t> source; ///< index of the fluid particle mirrored
+
+  std::size_t size() const { return pos.size(); }
+  void clear() {
+    pos.clear();
+    vel.clear();
+    rho.clear();
+    mass.clear();
+    source.clear();
+  }
+};
+
+struct GhostOptions {
+  double radius = 0.0;          ///< kernel support, 3 eps
+  bool hydrostatic = true;      ///< hydrostatic ghost density (scheme.md 3)
+  double compressibility = 0.0; ///< rho0 / c0^2
+};
+
+/// Mirrors of particle (x, u, rho) across the subset `mask` of the walls `near`, applied in order.
+template <int D>
+void build_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
+                  const Vec<D>& gravity, const GhostOptions& opt, GhostSet<D>& out) {
+  out.clear();
+  const std::size_t n = p.size();
+  constexpr int kMaxNear = 8;
+  for (std::size_t i = 0; i < n; ++i) {
+    int near[kMaxNear];
+    int count = 0;
+    for (int w = 0; w < static_cast<int>(walls.size()) && count < kMaxNear; ++w) {
+      if (walls[static_cast<std::size_t>(w)].distance(p.pos[i]) < opt.radius) near[count++] = w;
+    }
+    // Every non-empty subset of the nearby walls gives one ghost: reflect successively.
+    for (unsigned mask = 1; mask < (1u << count); ++mask) {
+      Vec<D> x = p.pos[i], u = p.vel[i];
+      double rho = p.rho[i];
+      for (int b = 0; b < count; ++b) {
+        if (!(mask & (1u << b))) continue;
+        const WallState<D>& w = walls[static_cast<std::size_t>(near[b])];
+        const Vec<D> x_new = x - w.normal * (2.0 * w.distance(x));
+        u -= w.normal * (2.0 * dot(u - w.velocity, w.normal));
+        if (opt.hydrostatic) rho += opt.compressibility * dot(gravity - w.acceleration, x_new - x);
+        x = x_new;
+      }
+      // A multiple mirror can land far from every fluid particle: keep it only if it is within
+      // the support of its source's neighbourhood (its distance to the source bounds that).
+      if (norm2(x - p.pos[i]) >= 4.0 * opt.radius * opt.radius) continue;
+      out.pos.push_back(x);
+      out.vel.push_back(u);
+      out.rho.push_back(rho);
+      out.mass.push_back(p.mass[i]);
+      out.source.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+}
+
+/// Safeguard of scheme.md 3: a particle found behind a wall is mirrored back in front of it, its
+/// normal velocity relative to the wall reversed. Returns the number of such crossings.
+template <int D>
+std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>& walls) {
+  std::size_t crossings = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (const WallState<D>& w : walls) {
+      const double d = w.distance(p.pos[i]);
+      if (d >= 0.0) continue;
+      p.pos[i] -= w.normal * (2.0 * d);
+      const double un = dot(p.vel[i] - w.velocity, w.normal);
+      if (un < 0.0) p.vel[i] -= w.normal * (2.0 * un);
+      ++crossings;
+    }
+  }
+  return crossings;
+}
+
+} // namespace houle

@@ -1,0 +1,68 @@
+#pragma once
+// Initial particle lattice of a fluid block: a Cartesian lattice of spacing dx whose points sit at
+// dx/2 from the block's faces, x = min + (k + 1/2) dx (scheme.md 2: the lattice must fit the walls).
+// Polygons (2D) take the points of their bounding box's lattice that lie inside.
+#include <cmath>
+#include <vector>
+
+#include "io/case_config.hpp"
+
+namespace houle {
+
+/// True when the 2D point (x, y) is inside the polygon (even-odd rule).
+inline bool polygon_contains(const std::vector<std::vector<double>>& poly, double x, double y) {
+  bool inside = false;
+  const std::size_t n = poly.size();
+  for (std::size_t a = 0, b = n - 1; a < n; b = a++) {
+    const double xa = poly[a][0], ya = poly[a][1], xb = poly[b][0], yb = poly[b][1];
+    if ((ya > y) != (yb > y) && x < (xb - xa) * (y - ya) / (yb - ya) + xa) inside = !inside;
+  }
+  return inside;
+}
+
+/// True when point x (dimension components) belongs to the fluid block.
+inline bool fluid_contains(const FluidSpec& f, const std::vector<double>& x) {
+  if (f.type == "polygon") return polygon_contains(f.vertices, x[0], x[1]);
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (x[k] < f.min[k] || x[k] > f.max[k]) return false;
+  return true;
+}
+
+/// Bounding box of a fluid block.
+inline void fluid_bounds(const FluidSpec& f, int dim, std::vector<double>& lo,
+                         std::vector<double>& hi) {
+  if (f.type != "polygon") {
+    lo = f.min;
+    hi = f.max;
+    return;
+  }
+  lo.assign(static_cast<std::size_t>(dim), INFINITY);
+  hi.assign(static_cast<std::size_t>(dim), -INFINITY);
+  for (const auto& v : f.vertices)
+    for (std::size_t k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], v[k]);
+      hi[k] = std::max(hi[k], v[k]);
+    }
+}
+
+/// Calls emit(point) for every lattice point of the block, in a fixed order (x fastest).
+template <class Emit> void for_each_lattice_point(const FluidSpec& f, int dim, double dx, Emit&& emit) {
+  std::vector<double> lo, hi;
+  fluid_bounds(f, dim, lo, hi);
+  std::vector<long> n(static_cast<std::size_t>(dim));
+  for (std::size_t k = 0; k < n.size(); ++k)
+    n[k] = std::max(0L, static_cast<long>(std::floor((hi[k] - lo[k]) / dx + 1e-6)));
+  std::vector<double> x(static_cast<std::size_t>(dim));
+  const long nz = dim == 3 ? n[2] : 1;
+  for (long kz = 0; kz < nz; ++kz)
+    for (long ky = 0; ky < n[1]; ++ky)
+      for (long kx = 0; kx < n[0]; ++kx) {
+        x[0] = lo[0] + (static_cast<double>(kx) + 0.5) * dx;
+        x[1] = lo[1] + (static_cast<double>(ky) + 0.5) * dx;
+        if (dim == 3) x[2] = lo[2] + (static_cast<double>(kz) + 0.5) * dx;
+        if (f.type == "polygon" && !polygon_contains(f.vertices, x[0], x[1])) continue;
+        emit(x);
+      }
+}
+
+} // namespace houle

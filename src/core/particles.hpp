@@ -1,0 +1,51 @@
+#pragma once
+// Fluid particle storage, structure of arrays. Every per-particle field is listed once in
+// for_each_field(), which drives reordering (and, later, halo exchange and checkpoints), so a new
+// field is one line and cannot be forgotten by a permutation.
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace houle {
+
+template <int D> struct ParticleSet {
+  std::vector<Vec<D>> pos;  ///< position (m), double precision
+  std::vector<Vec<D>> vel;  ///< velocity (m/s)
+  std::vector<double> rho;  ///< density (kg/m^3)
+  std::vector<double> mass; ///< mass (kg; per metre in 2D)
+  std::vector<std::uint32_t> id; ///< stable identifier, the creation index
+
+  std::size_t size() const { return pos.size(); }
+
+  /// Calls f(vector&) for every per-particle field.
+  template <class F> void for_each_field(F&& f) {
+    f(pos);
+    f(vel);
+    f(rho);
+    f(mass);
+    f(id);
+  }
+
+  void resize(std::size_t n) {
+    for_each_field([n](auto& v) { v.resize(n); });
+  }
+
+  /// Reorders all fields so that new[k] = old[order[k]].
+  void permute(const std::vector<std::uint32_t>& order) {
+    for_each_field([&order](auto& v) {
+      auto old = v;
+      for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+    });
+  }
+
+  void push_back(const Vec<D>& x, const Vec<D>& u, double density, double m) {
+    id.push_back(static_cast<std::uint32_t>(pos.size()));
+    pos.push_back(x);
+    vel.push_back(u);
+    rho.push_back(density);
+    mass.push_back(m);
+  }
+};
+
+} // namespace houle

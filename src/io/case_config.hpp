@@ -1,0 +1,99 @@
+#pragma once
+// The case description as read from a TOML case file (docs/case-file.md), before any particle
+// exists. Vectors are stored with `dimension` components; the last one is vertical.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace houle {
+
+/// Prescribed motion of a wall. `type` selects the law; its keys are documented per type.
+struct MotionSpec {
+  std::string type = "fixed"; ///< "fixed" | "sinusoidal"
+  // sinusoidal: x_w(t) = x_w(0) + direction * amplitude * ramp(t) * sin(2 pi t / period)
+  double amplitude = 0.0;     ///< m
+  double period = 1.0;        ///< s
+  double ramp_periods = 0.0;  ///< number of periods of the smooth start-up ramp
+  std::vector<double> direction; ///< unit vector; defaults to the wall normal
+};
+
+struct WallSpec {
+  std::string name;
+  std::vector<double> point;  ///< a point of the wall plane at t = 0 (m)
+  std::vector<double> normal; ///< normal into the fluid (normalised by the parser)
+  MotionSpec motion;
+  int line = 0; ///< line of the [[wall]] table in the case file, for messages
+};
+
+struct FluidSpec {
+  std::string type = "box";  ///< "box" | "polygon" (2D only)
+  std::vector<double> min;   ///< box corner (m)
+  std::vector<double> max;   ///< box corner (m)
+  std::vector<std::vector<double>> vertices; ///< polygon vertices, counter-clockwise or not (m)
+  std::vector<double> velocity;  ///< initial velocity (m/s); zero by default
+  bool hydrostatic = true;   ///< initial pressure rho0 g (z_top - z) if true, zero otherwise
+  int line = 0;
+};
+
+struct ProbeSpec {
+  std::string name;
+  std::vector<double> point; ///< where the pressure is interpolated (m)
+  int line = 0;
+};
+
+struct GaugeSpec {
+  std::string name;
+  std::vector<double> position; ///< horizontal coordinates (dimension - 1 values) (m)
+  int line = 0;
+};
+
+struct SimulationSpec {
+  int dimension = 2;
+  double dx = 0.0;           ///< particle spacing (m), required
+  double eps_over_dx = 1.33; ///< smoothing length over spacing
+  double rho0 = 1000.0;      ///< reference density (kg/m^3)
+  std::optional<double> c0;  ///< artificial sound speed (m/s); if unset, c0_factor sqrt(g H)
+  double c0_factor = 10.0;
+  std::vector<double> gravity; ///< defaults to -9.81 along the last axis
+  double t_end = 0.0;        ///< s, required
+  double cfl = 0.3;          ///< acoustic Courant number C_cfl (scheme.md 4)
+  double force_factor = 0.25; ///< C_f of the force criterion (scheme.md 4)
+  std::string integrator = "rk3"; ///< "rk3" (SSP Runge-Kutta 3) | "rk2" (SSP Runge-Kutta 2)
+  std::optional<double> dt_max; ///< optional cap on the time step (s)
+};
+
+struct SchemeSpec {
+  std::string density_diffusion = "rusanov"; ///< "rusanov" | "none"
+  double eta_flux = 1.0;             ///< coefficient of the Rusanov flux (scheme.md 2)
+  bool flux_hydrostatic = true;      ///< hydrostatic correction of the flux jump
+  bool ghost_hydrostatic = true;     ///< hydrostatic ghost density (scheme.md 3)
+  double artificial_viscosity = 0.0; ///< Monaghan alpha; 0 = off
+};
+
+struct DomainSpec {
+  std::vector<double> min; ///< particles leaving [min, max] stop the run; empty = automatic
+  std::vector<double> max;
+};
+
+struct OutputSpec {
+  std::string dir = "out";
+  double interval = 0.0;           ///< s between particle (VTU) outputs; 0 = t_end / 20
+  std::vector<std::string> fields; ///< empty = every field
+  double probe_interval = 0.0;     ///< s between probe samples; 0 = every output interval / 10
+  double gauge_interval = 0.0;     ///< s between gauge samples; 0 = like probe_interval
+  double diagnostics_interval = 0.0; ///< s between diagnostics rows; 0 = like probe_interval
+};
+
+struct CaseConfig {
+  std::string source; ///< path of the case file, for messages
+  SimulationSpec simulation;
+  SchemeSpec scheme;
+  DomainSpec domain;
+  OutputSpec output;
+  std::vector<FluidSpec> fluids;
+  std::vector<WallSpec> walls;
+  std::vector<ProbeSpec> probes;
+  std::vector<GaugeSpec> gauges;
+};
+
+} // namespace houle

@@ -1,0 +1,1479 @@
+#include "io/case_file.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <system_error>
+
+#include "io/case_schema.hpp"
+
+namespace houle {
+
+namespace {
+
+// Positions closer than this fraction of dx are treated as equal: the lattice is built from
+// sums of dx, so exact comparisons would turn rounding into spurious errors.
+constexpr double lattice_tolerance = 1e-6;
+
+// ---------------------------------------------------------------------------------------------
+// Formatting values for messages and for to_toml.
+
+/// Shortest text that reads back to the same double, always with a '.' or an exponent so that
+/// TOML reads it as a float.
+std::string format_float(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) {
+    s += ".0";
+  }
+  return s;
+}
+
+std::string quote(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+    case '"':
+      out += "\\\"";
+      break;
+    case '\\':
+      out += "\\\\";
+      break;
+    case '\n':
+      out += "\\n";
+      break;
+    case '\t':
+      out += "\\t";
+      break;
+    default:
+      if (static_cast<unsigned char>(c) < 0x20) {
+        out += fmt::format("\\u{:04x}", static_cast<int>(c));
+      } else {
+        out += c;
+      }
+    }
+  }
+  return out + "\"";
+}
+
+std::string format_vector(const std::vector<double>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    out += (i ? ", " : "") + format_float(v[i]);
+  }
+  return out + "]";
+}
+
+/// TOML text of a stored value; empty for an absent one.
+std::string format_value(const KeyValue& value) {
+  struct Visitor {
+    std::string operator()(std::monostate) const { return ""; }
+    std::string operator()(double v) const { return format_float(v); }
+    std::string operator()(std::int64_t v) const { return std::to_string(v); }
+    std::string operator()(bool v) const { return v ? "true" : "false"; }
+    std::string operator()(const std::string& v) const { return quote(v); }
+    std::string operator()(const std::vector<double>& v) const { return format_vector(v); }
+    std::string operator()(const std::vector<std::vector<double>>& v) const {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        out += (i ? ", " : "") + format_vector(v[i]);
+      }
+      return out + "]";
+    }
+    std::string operator()(const std::vector<std::string>& v) const {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        out += (i ? ", " : "") + quote(v[i]);
+      }
+      return out + "]";
+    }
+  };
+  return std::visit(Visitor{}, value);
+}
+
+/// The node as the user wrote it (near enough), to echo it in messages.
+std::string format_node(const toml::node& node) {
+  if (const auto* a = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      out += (i ? ", " : "") + format_node(*a->get(i));
+    }
+    return out + "]";
+  }
+  if (node.is_table()) {
+    return "{...}";
+  }
+  if (const auto* s = node.as_string()) {
+    return quote(s->get());
+  }
+  if (const auto* i = node.as_integer()) {
+    return std::to_string(i->get());
+  }
+  if (const auto* f = node.as_floating_point()) {
+    return fmt::format("{}", f->get());
+  }
+  if (const auto* b = node.as_boolean()) {
+    return b->get() ? "true" : "false";
+  }
+  return "<date or time>";
+}
+
+std::string type_name(const toml::node& node) {
+  switch (node.type()) {
+  case toml::node_type::table:
+    return "a table";
+  case toml::node_type::array:
+    return "an array";
+  case toml::node_type::string:
+    return "a string";
+  case toml::node_type::integer:
+    return "an integer";
+  case toml::node_type::floating_point:
+    return "a float";
+  case toml::node_type::boolean:
+    return "a boolean";
+  default:
+    return "a date or time";
+  }
+}
+
+std::string join(const std::vector<std::string>& items, std::string_view sep) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out += (i ? std::string(sep) : "") + items[i];
+  }
+  return out;
+}
+
+std::string quoted_choices(const std::vector<std::string_view>& choices) {
+  std::vector<std::string> q;
+  for (auto c : choices) {
+    q.push_back(quote(c));
+  }
+  return join(q, ", ");
+}
+
+/// Number of edits turning `a` into `b` (Levenshtein), for "did you mean" suggestions.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    row[j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// " did you mean 'x'?" for the closest candidate within 2 edits, else "".
+std::string suggestion(std::string_view word, const std::vector<std::string>& candidates) {
+  std::size_t best = 3;
+  std::string best_word;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best) {
+      best = d;
+      best_word = c;
+    }
+  }
+  return best_word.empty() ? "" : fmt::format(" did you mean '{}'?", best_word);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Geometry of the initial lattice (the rules are in docs/case-file.md, section [[fluid]]).
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    s += a[i] * b[i];
+  }
+  return s;
+}
+
+double norm(const std::vector<double>& a) {
+  return std::sqrt(dot(a, a));
+}
+
+/// Number of lattice points lo + (k + 1/2) dx strictly below hi.
+long lattice_count(double lo, double hi, double dx) {
+  const double q = (hi - lo) / dx - 0.5 - lattice_tolerance;
+  return q > 0.0 ? static_cast<long>(std::ceil(q)) : 0;
+}
+
+struct Polygon {
+  std::vector<std::vector<double>> v;
+
+  [[nodiscard]] std::vector<double> lo() const {
+    std::vector<double> out = v.front();
+    for (const auto& p : v) {
+      out = {std::min(out[0], p[0]), std::min(out[1], p[1])};
+    }
+    return out;
+  }
+  [[nodiscard]] std::vector<double> hi() const {
+    std::vector<double> out = v.front();
+    for (const auto& p : v) {
+      out = {std::max(out[0], p[0]), std::max(out[1], p[1])};
+    }
+    return out;
+  }
+  [[nodiscard]] double signed_area() const {
+    double a = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const auto& p = v[i];
+      const auto& q = v[(i + 1) % v.size()];
+      a += p[0] * q[1] - q[0] * p[1];
+    }
+    return 0.5 * a;
+  }
+  /// Crossing-number test; a point exactly on an edge falls on one side consistently.
+  [[nodiscard]] bool contains(double x, double z) const {
+    bool inside = false;
+    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+      const auto& a = v[i];
+      const auto& b = v[j];
+      if ((a[1] > z) != (b[1] > z) && x < (b[0] - a[0]) * (z - a[1]) / (b[1] - a[1]) + a[0]) {
+        inside = !inside;
+      }
+    }
+    return inside;
+  }
+};
+
+/// The particles of one block: a box is a product of per-axis lattices (kept implicit, since a
+/// 3D box may hold millions); a polygon lists its points.
+struct Lattice {
+  bool is_box = true;
+  std::vector<double> first;               ///< box: first coordinate per axis
+  std::vector<long> count;                 ///< box: points per axis
+  std::vector<std::vector<double>> points; ///< polygon
+  double dx = 0.0;
+
+  [[nodiscard]] bool empty() const {
+    if (!is_box) {
+      return points.empty();
+    }
+    return std::any_of(count.begin(), count.end(), [](long n) { return n <= 0; });
+  }
+  [[nodiscard]] double last(std::size_t axis) const {
+    return first[axis] + (static_cast<double>(count[axis]) - 1.0) * dx;
+  }
+  /// Calls f(point) for every point; stops early when f returns true. Returns whether it did.
+  template <class F> bool any_point(F&& f) const {
+    if (empty()) {
+      return false;
+    }
+    if (!is_box) {
+      return std::any_of(points.begin(), points.end(), f);
+    }
+    std::vector<long> k(count.size(), 0);
+    std::vector<double> p(count.size());
+    while (true) {
+      for (std::size_t a = 0; a < k.size(); ++a) {
+        p[a] = first[a] + static_cast<double>(k[a]) * dx;
+      }
+      if (f(p)) {
+        return true;
+      }
+      std::size_t a = 0;
+      while (a < k.size() && ++k[a] == count[a]) {
+        k[a++] = 0;
+      }
+      if (a == k.size()) {
+        return false;
+      }
+    }
+  }
+};
+
+Lattice make_lattice(const FluidSpec& f, double dx) {
+  Lattice l;
+  l.dx = dx;
+  if (f.type == "box") {
+    for (std::size_t a = 0; a < f.min.size(); ++a) {
+      l.first.push_back(f.min[a] + 0.5 * dx);
+      l.count.push_back(lattice_count(f.min[a], f.max[a], dx));
+    }
+    return l;
+  }
+  l.is_box = false;
+  const Polygon poly{f.vertices};
+  const auto lo = poly.lo();
+  const auto hi = poly.hi();
+  const long nx = lattice_count(lo[0], hi[0], dx);
+  const long nz = lattice_count(lo[1], hi[1], dx);
+  for (long j = 0; j < nz; ++j) {
+    for (long i = 0; i < nx; ++i) {
+      const double x = lo[0] + (static_cast<double>(i) + 0.5) * dx;
+      const double z = lo[1] + (static_cast<double>(j) + 0.5) * dx;
+      if (poly.contains(x, z)) {
+        l.points.push_back({x, z});
+      }
+    }
+  }
+  return l;
+}
+
+/// The particle nearest to (or furthest behind) the plane through `point` with unit `normal`,
+/// and its signed distance.
+std::pair<double, std::vector<double>> nearest_to_plane(const Lattice& l,
+                                                        const std::vector<double>& point,
+                                                        const std::vector<double>& normal) {
+  if (l.is_box) {
+    // A linear function over a product lattice is smallest at a corner.
+    std::vector<double> p(l.first.size());
+    for (std::size_t a = 0; a < p.size(); ++a) {
+      p[a] = normal[a] >= 0.0 ? l.first[a] : l.last(a);
+    }
+    std::vector<double> d = p;
+    for (std::size_t a = 0; a < d.size(); ++a) {
+      d[a] -= point[a];
+    }
+    return {dot(d, normal), p};
+  }
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_p;
+  for (const auto& p : l.points) {
+    const double d = (p[0] - point[0]) * normal[0] + (p[1] - point[1]) * normal[1];
+    if (d < best) {
+      best = d;
+      best_p = p;
+    }
+  }
+  return {best, best_p};
+}
+
+bool block_contains(const FluidSpec& f, const std::vector<double>& p, double dx) {
+  if (f.type == "polygon") {
+    return Polygon{f.vertices}.contains(p[0], p[1]);
+  }
+  const double tol = lattice_tolerance * dx;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    if (p[a] <= f.min[a] + tol || p[a] >= f.max[a] - tol) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// A particle of block `a` lying inside block `b`, if any.
+std::optional<std::vector<double>> particle_inside(const Lattice& a, const FluidSpec& b,
+                                                   double dx) {
+  if (a.is_box && b.type == "box") {
+    // Per axis, the first lattice coordinate beyond b's lower face must still be below its upper
+    // face: the product structure makes this exact without visiting the points.
+    const double tol = lattice_tolerance * dx;
+    std::vector<double> p(a.first.size());
+    for (std::size_t axis = 0; axis < p.size(); ++axis) {
+      const double k = std::max(0.0, std::floor((b.min[axis] + tol - a.first[axis]) / dx) + 1.0);
+      p[axis] = a.first[axis] + k * dx;
+      if (k >= static_cast<double>(a.count[axis]) || p[axis] >= b.max[axis] - tol) {
+        return std::nullopt;
+      }
+    }
+    return p;
+  }
+  std::optional<std::vector<double>> found;
+  a.any_point([&](const std::vector<double>& p) {
+    if (block_contains(b, p, dx)) {
+      found = p;
+      return true;
+    }
+    return false;
+  });
+  return found;
+}
+
+double orientation(const std::vector<double>& a, const std::vector<double>& b,
+                   const std::vector<double>& c) {
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+bool on_segment(const std::vector<double>& a, const std::vector<double>& b,
+                const std::vector<double>& p) {
+  return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
+         std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
+}
+
+/// Whether segments [a, b] and [c, d] share a point (touching counts).
+bool segments_meet(const std::vector<double>& a, const std::vector<double>& b,
+                   const std::vector<double>& c, const std::vector<double>& d) {
+  const double o1 = orientation(a, b, c);
+  const double o2 = orientation(a, b, d);
+  const double o3 = orientation(c, d, a);
+  const double o4 = orientation(c, d, b);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) {
+    return true;
+  }
+  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
+         (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
+}
+
+/// The first pair of edges (i, j) of a polygon that cross or touch (`adjacent` false), or that
+/// share a vertex and fold back along each other (`adjacent` true), if any.
+std::optional<std::pair<std::size_t, std::size_t>> self_intersection(const Polygon& poly,
+                                                                     bool adjacent_pairs) {
+  const std::size_t n = poly.v.size();
+  const auto& v = poly.v;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = v[i];
+    const auto& b = v[(i + 1) % n];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const auto& c = v[j];
+      const auto& d = v[(j + 1) % n];
+      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      if (adjacent != adjacent_pairs) {
+        continue;
+      }
+      if (!adjacent) {
+        if (segments_meet(a, b, c, d)) {
+          return std::pair{i, j};
+        }
+        continue;
+      }
+      // Adjacent edges share a vertex; they only overlap if they fold back along each other.
+      const auto& shared = (j == i + 1) ? b : a;
+      const auto& p = (j == i + 1) ? a : b;
+      const auto& q = (j == i + 1) ? d : c;
+      const double cross = orientation(shared, p, q);
+      const double along =
+          (p[0] - shared[0]) * (q[0] - shared[0]) + (p[1] - shared[1]) * (q[1] - shared[1]);
+      if (cross == 0.0 && along > 0.0) {
+        return std::pair{i, j};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+/// Bottom and top of a block along the vertical (last) axis.
+std::pair<double, double> vertical_extent(const FluidSpec& f) {
+  if (f.type == "polygon") {
+    const Polygon poly{f.vertices};
+    return {poly.lo()[1], poly.hi()[1]};
+  }
+  return {f.min.back(), f.max.back()};
+}
+
+struct VelocityScales {
+  double gravity_wave = 0.0; ///< sqrt(g H)
+  double height = 0.0;       ///< H
+  double initial_speed = 0.0;
+};
+
+VelocityScales velocity_scales(const CaseConfig& c) {
+  double bottom = std::numeric_limits<double>::infinity();
+  double top = -bottom;
+  double speed = 0.0;
+  for (const auto& f : c.fluids) {
+    const auto [lo, hi] = vertical_extent(f);
+    bottom = std::min(bottom, lo);
+    top = std::max(top, hi);
+    speed = std::max(speed, norm(f.velocity));
+  }
+  const double height = c.fluids.empty() ? 0.0 : top - bottom;
+  return {std::sqrt(norm(c.simulation.gravity) * height), height, speed};
+}
+
+std::string format_mm(double metres) {
+  return fmt::format("{:.3g} mm", metres * 1000.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Where a key sits in the file.
+
+/// A table of the file: a section, and the entry index for arrays of tables.
+struct Place {
+  std::string_view section;
+  int index = -1;
+};
+
+std::string label(const Place& p) {
+  if (p.section == "wall.motion") {
+    return fmt::format("[[wall]] #{} [motion]", p.index);
+  }
+  if (p.index >= 0) {
+    return fmt::format("[[{}]] #{}", p.section, p.index);
+  }
+  return fmt::format("[{}]", p.section);
+}
+
+std::string label(const Place& p, std::string_view key) {
+  return fmt::format("{} {}", label(p), key);
+}
+
+/// Builds the CaseConfig from the TOML tree, checking as it goes. Every failure throws a
+/// CaseError whose message starts with where().
+class CaseReader {
+public:
+  CaseReader(std::string source, std::vector<std::string> overrides)
+      : source_(std::move(source)), override_texts_(std::move(overrides)) {}
+
+  CaseConfig read(std::string_view text);
+
+private:
+  std::string source_;
+  std::vector<std::string> override_texts_;
+  toml::table root_;
+  std::map<const toml::node*, std::string> overridden_; ///< node -> the override that set it
+  CaseConfig config_;
+  int dim_ = 2;
+
+  // --- locations and failures
+  [[nodiscard]] std::string where(const toml::node* node) const {
+    if (node == nullptr) {
+      return source_;
+    }
+    if (auto it = overridden_.find(node); it != overridden_.end()) {
+      return fmt::format("{} (override '{}')", source_, it->second);
+    }
+    const auto line = node->source().begin.line;
+    return line > 0 ? fmt::format("{}:{}", source_, line) : source_;
+  }
+  [[noreturn]] void fail(const toml::node* node, const std::string& what) const {
+    throw CaseError(fmt::format("{}: {}", where(node), what));
+  }
+  const toml::table* table_of(const Place& p) const;
+  const toml::node* node_of(const Place& p, std::string_view key) const {
+    const auto* t = table_of(p);
+    return t ? t->get(key) : nullptr;
+  }
+  /// "file:line: [section] key = value: problem", at the key if given, else at its table.
+  [[noreturn]] void fail_key(const Place& p, std::string_view key,
+                             const std::string& problem) const {
+    if (const auto* node = node_of(p, key)) {
+      fail(node, fmt::format("{} = {}: {}", label(p, key), format_node(*node), problem));
+    }
+    fail(table_of(p), fmt::format("{}: {}", label(p, key), problem));
+  }
+
+  // --- stages
+  void parse_text(std::string_view text);
+  void apply_override(const std::string& text);
+  void check_structure() const;
+  void check_table_keys(const toml::table& table, const Place& p) const;
+  void read_sections();
+  void read_section(const Place& p, KeyTarget target);
+  KeyValue read_value(const toml::node& node, const KeySpec& key, const Place& p) const;
+  KeyValue read_vector(const toml::node& node, const KeySpec& key, const Place& p,
+                       std::size_t n) const;
+  void check_range(const toml::node& node, const KeySpec& key, const Place& p, double v) const;
+  void fill_and_check_fluid(std::size_t i);
+  void check_box(const Place& p, FluidSpec& f);
+  void check_polygon(const Place& p, FluidSpec& f);
+  void fill_and_check_walls();
+  void fill_names();
+  void check_domain();
+  void fill_output();
+  void check_blocks_against_walls() const;
+  void check_blocks_overlap() const;
+  void fill_and_check_c0();
+};
+
+const toml::table* CaseReader::table_of(const Place& p) const {
+  if (p.section == "wall.motion") {
+    const auto* wall = table_of({"wall", p.index});
+    return wall ? wall->get_as<toml::table>("motion") : nullptr;
+  }
+  const toml::node* node = root_.get(p.section);
+  if (node == nullptr) {
+    return nullptr;
+  }
+  if (p.index < 0) {
+    return node->as_table();
+  }
+  const auto* array = node->as_array();
+  return array ? array->get_as<toml::table>(static_cast<std::size_t>(p.index)) : nullptr;
+}
+
+void CaseReader::parse_text(std::string_view text) {
+  try {
+    root_ = toml::parse(text, std::string_view{source_});
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}:{}:{}: TOML syntax error: {}", source_, e.source().begin.line,
+                                e.source().begin.column, e.description()));
+  }
+}
+
+// --- overrides: "a.b.c=value", applied to the tree before anything is read.
+
+void CaseReader::apply_override(const std::string& text) {
+  const auto bad = [&](const std::string& why) {
+    throw CaseError(fmt::format("{}: override '{}': {}", source_, text, why));
+  };
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) {
+    bad("expected section.key=value");
+  }
+  const auto trim = [](std::string s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string{} : s.substr(b, e - b + 1);
+  };
+  const std::string path = trim(text.substr(0, eq));
+  const std::string value_text = trim(text.substr(eq + 1));
+  std::vector<std::string> parts;
+  for (std::size_t start = 0;;) {
+    const auto dot_pos = path.find('.', start);
+    parts.push_back(path.substr(start, dot_pos - start));
+    if (dot_pos == std::string::npos) {
+      break;
+    }
+    start = dot_pos + 1;
+  }
+  if (parts.size() < 2 ||
+      std::any_of(parts.begin(), parts.end(), [](const std::string& s) { return s.empty(); })) {
+    bad("expected section.key=value (or table.index.key=value for [[tables]])");
+  }
+  toml::table value_doc;
+  try {
+    value_doc = toml::parse("v = " + value_text);
+  } catch (const toml::parse_error& e) {
+    bad(fmt::format("the value '{}' is not TOML ({}); strings need quotes, e.g. "
+                    "output.dir=\"results\"",
+                    value_text, e.description()));
+  }
+  // Walk down to the table holding the key, creating plain tables that are missing (an
+  // override may set a key of a section the file leaves out) but never entries of [[arrays]].
+  toml::table* table = &root_;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    const std::string& name = parts[i];
+    toml::node* next = table->get(name);
+    if (next == nullptr) {
+      if (const auto* s = find_section(name); s != nullptr && s->array && table == &root_) {
+        bad(fmt::format("the case has no [[{}]] to override", name));
+      }
+      table->insert(name, toml::table{});
+      next = table->get(name);
+      overridden_[next] = text;
+    }
+    if (auto* array = next->as_array()) {
+      const std::string index = i + 2 < parts.size() ? parts[i + 1] : std::string{};
+      const bool numeric =
+          !index.empty() && index.size() < 10 &&
+          std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; });
+      if (!numeric || std::stoul(index) >= array->size()) {
+        bad(fmt::format("the case has {1} [[{0}]] table{3}: name one by its index (0 to {2}), "
+                        "as in {0}.0.key=value",
+                        name, array->size(), array->size() - 1, array->size() == 1 ? "" : "s"));
+      }
+      next = array->get(std::stoul(index));
+      ++i;
+    }
+    table = next->as_table();
+    if (table == nullptr) {
+      bad(fmt::format("'{}' is a value, not a table", name));
+    }
+  }
+  value_doc.get("v")->visit([&](auto&& v) { table->insert_or_assign(parts.back(), std::move(v)); });
+  overridden_[table->get(parts.back())] = text;
+}
+
+// --- structure: every table and key must be known, before any value is read.
+
+void CaseReader::check_structure() const {
+  std::vector<std::string> top_names;
+  for (const auto& s : case_sections()) {
+    if (s.name.find('.') == std::string_view::npos) {
+      top_names.emplace_back(s.name);
+    }
+  }
+  for (auto&& [key, node] : root_) {
+    const std::string name(key.str());
+    const SectionSpec* section = name.find('.') == std::string::npos ? find_section(name) : nullptr;
+    if (section == nullptr && !node.is_table() && !node.is_array_of_tables()) {
+      std::vector<std::string> homes;
+      for (const auto& k : case_keys()) {
+        if (k.key == name && k.section.find('.') == std::string_view::npos) {
+          homes.push_back(fmt::format("[{}]", k.section));
+        }
+      }
+      fail(&node,
+           fmt::format("key '{}' is outside any table; {}", name,
+                       homes.empty() ? "keys belong under a table header such as [simulation]"
+                                     : "it belongs under " + join(homes, " or ")));
+    }
+    if (section == nullptr) {
+      fail(&node, fmt::format("unknown table [{}];{} valid tables: {}", name,
+                              suggestion(name, top_names), join(top_names, ", ")));
+    }
+    if (section->array) {
+      if (!node.is_array_of_tables()) {
+        fail(&node,
+             fmt::format("'{0}' must be an array of tables: write [[{0}]], once per {0}", name));
+      }
+      const auto& array = *node.as_array();
+      for (std::size_t i = 0; i < array.size(); ++i) {
+        check_table_keys(*array.get_as<toml::table>(i), {section->name, static_cast<int>(i)});
+      }
+    } else {
+      if (!node.is_table()) {
+        fail(&node, fmt::format("'{0}' must be a single table: write [{0}]", name));
+      }
+      check_table_keys(*node.as_table(), {section->name, -1});
+    }
+  }
+}
+
+void CaseReader::check_table_keys(const toml::table& table, const Place& p) const {
+  const auto keys = section_keys(p.section);
+  std::vector<std::string> names;
+  for (const auto* k : keys) {
+    names.emplace_back(k->key);
+  }
+  if (p.section == "wall") {
+    names.emplace_back("motion");
+  }
+  for (auto&& [key, node] : table) {
+    const std::string name(key.str());
+    if (p.section == "wall" && name == "motion") {
+      if (!node.is_table()) {
+        fail(&node, fmt::format("{}: must be a table: write [wall.motion] after the [[wall]] keys",
+                                label(p, name)));
+      }
+      check_table_keys(*node.as_table(), {"wall.motion", p.index});
+      continue;
+    }
+    if (find_key(p.section, name) != nullptr) {
+      continue;
+    }
+    std::vector<std::string> elsewhere;
+    for (const auto& k : case_keys()) {
+      if (k.key == name) {
+        elsewhere.push_back(fmt::format("[{}]", k.section));
+      }
+    }
+    const std::string hint =
+        elsewhere.empty() ? "" : fmt::format(" ('{}' is a key of {})", name, join(elsewhere, ", "));
+    fail(&node, fmt::format("{}: unknown key '{}' in {};{}{} valid keys: {}", label(p, name), name,
+                            label(p), suggestion(name, names), hint, join(names, ", ")));
+  }
+}
+
+// --- values
+
+void CaseReader::check_range(const toml::node& node, const KeySpec& key, const Place& p,
+                             double v) const {
+  if (!std::isfinite(v)) {
+    fail(&node,
+         fmt::format("{} = {}: must be a finite number", label(p, key.key), format_node(node)));
+  }
+  if (!key.range.contains(v)) {
+    fail(&node, fmt::format("{} = {}: must be {} ({})", label(p, key.key), format_node(node),
+                            key.range.describe(), key.range.why));
+  }
+}
+
+KeyValue CaseReader::read_vector(const toml::node& node, const KeySpec& key, const Place& p,
+                                 std::size_t n) const {
+  const auto wrong = [&]() {
+    fail(&node, fmt::format("{} = {}: must be an array of {} number{} ({}, dimension = {})",
+                            label(p, key.key), format_node(node), n, n == 1 ? "" : "s",
+                            key.description, dim_));
+  };
+  // A 2D horizontal position has one component; accept it without brackets too.
+  if (key.kind == KeyKind::Horizontal && n == 1 && node.is_number()) {
+    return std::vector<double>{node.value<double>().value()};
+  }
+  const auto* array = node.as_array();
+  if (array == nullptr || array->size() != n) {
+    wrong();
+  }
+  std::vector<double> out;
+  for (const auto& item : *array) {
+    if (!item.is_number()) {
+      wrong();
+    }
+    out.push_back(item.value<double>().value());
+    if (!std::isfinite(out.back())) {
+      fail(&node,
+           fmt::format("{} = {}: components must be finite", label(p, key.key), format_node(node)));
+    }
+  }
+  return out;
+}
+
+KeyValue CaseReader::read_value(const toml::node& node, const KeySpec& key, const Place& p) const {
+  const auto wrong_type = [&](const std::string& expected) {
+    fail(&node, fmt::format("{} = {}: must be {}, not {} ({})", label(p, key.key),
+                            format_node(node), expected, type_name(node), key.description));
+  };
+  switch (key.kind) {
+  case KeyKind::Float: {
+    if (!node.is_number()) {
+      wrong_type("a number");
+    }
+    const double v = node.value<double>().value();
+    check_range(node, key, p, v);
+    return v;
+  }
+  case KeyKind::Int: {
+    if (!node.is_integer()) {
+      wrong_type("an integer");
+    }
+    const auto v = node.as_integer()->get();
+    check_range(node, key, p, static_cast<double>(v));
+    return v;
+  }
+  case KeyKind::Bool:
+    if (!node.is_boolean()) {
+      wrong_type("true or false");
+    }
+    return node.as_boolean()->get();
+  case KeyKind::String:
+    if (!node.is_string()) {
+      wrong_type("a string");
+    }
+    return node.as_string()->get();
+  case KeyKind::Choice: {
+    if (!node.is_string()) {
+      wrong_type("one of " + quoted_choices(key.choices));
+    }
+    const std::string v = node.as_string()->get();
+    if (std::find(key.choices.begin(), key.choices.end(), v) == key.choices.end()) {
+      fail(&node, fmt::format("{} = {}: must be one of {}", label(p, key.key), quote(v),
+                              quoted_choices(key.choices)));
+    }
+    return v;
+  }
+  case KeyKind::ChoiceList: {
+    const auto* array = node.as_array();
+    if (array == nullptr) {
+      wrong_type("an array of strings among " + quoted_choices(key.choices));
+    }
+    std::vector<std::string> out;
+    for (const auto& item : *array) {
+      const auto* s = item.as_string();
+      const std::string v = s ? s->get() : std::string{};
+      if (s == nullptr ||
+          std::find(key.choices.begin(), key.choices.end(), v) == key.choices.end()) {
+        const std::string note =
+            v == "position" ? " (the position is always written)" : std::string{};
+        fail(&node,
+             fmt::format("{} = {}: {} is not a valid entry{}; valid: {}", label(p, key.key),
+                         format_node(node), format_node(item), note, quoted_choices(key.choices)));
+      }
+      if (std::find(out.begin(), out.end(), v) != out.end()) {
+        fail(&node, fmt::format("{} = {}: {} is listed twice", label(p, key.key), format_node(node),
+                                quote(v)));
+      }
+      out.push_back(v);
+    }
+    return out;
+  }
+  case KeyKind::Vector:
+    return read_vector(node, key, p, static_cast<std::size_t>(dim_));
+  case KeyKind::Horizontal:
+    return read_vector(node, key, p, static_cast<std::size_t>(dim_ - 1));
+  case KeyKind::Points2: {
+    const auto* array = node.as_array();
+    if (array == nullptr) {
+      wrong_type("an array of [x, z] pairs");
+    }
+    std::vector<std::vector<double>> out;
+    for (const auto& item : *array) {
+      out.push_back(std::get<std::vector<double>>(read_vector(item, key, p, 2)));
+    }
+    return out;
+  }
+  }
+  return std::monostate{};
+}
+
+/// The value of a Literal default, read exactly like a value written in the file so that the
+/// schema's text is the single source of the default.
+KeyValue literal_default(const KeySpec& key) {
+  const toml::table doc = toml::parse("v = " + std::string(key.default_text));
+  const toml::node& node = *doc.get("v");
+  switch (key.kind) {
+  case KeyKind::Float:
+    return node.value<double>().value();
+  case KeyKind::Int:
+    return node.as_integer()->get();
+  case KeyKind::Bool:
+    return node.as_boolean()->get();
+  default:
+    return node.as_string()->get();
+  }
+}
+
+void CaseReader::read_section(const Place& p, KeyTarget target) {
+  const toml::table* table = table_of(p);
+  for (const auto* key : section_keys(p.section)) {
+    const toml::node* node = table ? table->get(key->key) : nullptr;
+    if (node != nullptr) {
+      key->set(target, read_value(*node, *key, p));
+    } else if (key->presence == Presence::Literal) {
+      key->set(target, literal_default(*key));
+    } else if (key->presence == Presence::Required) {
+      fail(table, fmt::format("{}: missing key '{}' ({}{}); it is required", label(p), key->key,
+                              key->description,
+                              key->units.empty() ? "" : ", in " + std::string(key->units)));
+    }
+  }
+}
+
+int table_line(const toml::table* t) {
+  return t ? static_cast<int>(t->source().begin.line) : 0;
+}
+
+void CaseReader::read_sections() {
+  const toml::table* sim = root_.get_as<toml::table>("simulation");
+  if (sim == nullptr) {
+    fail(nullptr, "missing table [simulation]: it must give at least dx (the particle spacing, "
+                  "m) and t_end (the simulated duration, s)");
+  }
+  // The dimension decides how many components every vector has, so it is read first.
+  if (const auto* node = sim->get("dimension")) {
+    dim_ = static_cast<int>(std::get<std::int64_t>(
+        read_value(*node, *find_key("simulation", "dimension"), {"simulation", -1})));
+  }
+  read_section({"simulation", -1}, &config_.simulation);
+  read_section({"scheme", -1}, &config_.scheme);
+  read_section({"domain", -1}, &config_.domain);
+  read_section({"output", -1}, &config_.output);
+  const auto entries = [&](std::string_view name) {
+    const auto* a = root_.get_as<toml::array>(name);
+    return a ? static_cast<int>(a->size()) : 0;
+  };
+  config_.fluids.resize(static_cast<std::size_t>(entries("fluid")));
+  for (int i = 0; i < entries("fluid"); ++i) {
+    auto& f = config_.fluids[static_cast<std::size_t>(i)];
+    read_section({"fluid", i}, &f);
+    f.line = table_line(table_of({"fluid", i}));
+  }
+  config_.walls.resize(static_cast<std::size_t>(entries("wall")));
+  for (int i = 0; i < entries("wall"); ++i) {
+    auto& w = config_.walls[static_cast<std::size_t>(i)];
+    read_section({"wall", i}, &w);
+    read_section({"wall.motion", i}, &w.motion);
+    w.line = table_line(table_of({"wall", i}));
+  }
+  config_.probes.resize(static_cast<std::size_t>(entries("probe")));
+  for (int i = 0; i < entries("probe"); ++i) {
+    auto& pr = config_.probes[static_cast<std::size_t>(i)];
+    read_section({"probe", i}, &pr);
+    pr.line = table_line(table_of({"probe", i}));
+  }
+  config_.gauges.resize(static_cast<std::size_t>(entries("gauge")));
+  for (int i = 0; i < entries("gauge"); ++i) {
+    auto& g = config_.gauges[static_cast<std::size_t>(i)];
+    read_section({"gauge", i}, &g);
+    g.line = table_line(table_of({"gauge", i}));
+  }
+}
+
+// --- consistency of the whole case
+
+void CaseReader::check_box(const Place& p, FluidSpec& f) {
+  if (!f.vertices.empty()) {
+    fail_key(p, "vertices",
+             "only a polygon block has vertices; a box takes min and max "
+             "(or set type = \"polygon\")");
+  }
+  for (const char* key : {"min", "max"}) {
+    if (node_of(p, key) == nullptr) {
+      fail_key(p, key,
+               fmt::format("missing: a box needs min and max (its corners, m, {} "
+                           "components each)",
+                           dim_));
+    }
+  }
+  for (std::size_t a = 0; a < f.min.size(); ++a) {
+    if (f.min[a] >= f.max[a]) {
+      fail_key(p, "max",
+               fmt::format("must exceed min = {} in every component (component {}: "
+                           "{} <= {}); the box would be empty",
+                           format_vector(f.min), a, f.max[a], f.min[a]));
+    }
+    if (lattice_count(f.min[a], f.max[a], config_.simulation.dx) == 0) {
+      fail_key(p, "max",
+               fmt::format("the box is thinner than dx/2 = {} m along axis {}, so "
+                           "it holds no particle; make it at least dx thick",
+                           0.5 * config_.simulation.dx, a));
+    }
+  }
+}
+
+void CaseReader::check_polygon(const Place& p, FluidSpec& f) {
+  if (dim_ != 2) {
+    fail_key(p, "type", "polygon blocks exist in 2D only (dimension = 3 here); use a box");
+  }
+  for (const char* key : {"min", "max"}) {
+    if (node_of(p, key) != nullptr) {
+      fail_key(p, key, "only a box has min and max; a polygon takes vertices");
+    }
+  }
+  if (f.vertices.size() < 3) {
+    fail_key(p, "vertices",
+             fmt::format("a polygon needs at least 3 vertices, not {}", f.vertices.size()));
+  }
+  const Polygon poly{f.vertices};
+  const auto n = f.vertices.size();
+  const auto intersects = [&](std::pair<std::size_t, std::size_t> edges) {
+    fail_key(p, "vertices",
+             fmt::format("the polygon intersects itself: edge {} -> {} meets edge {} -> {}; "
+                         "list the vertices in order along the boundary",
+                         format_vector(f.vertices[edges.first]),
+                         format_vector(f.vertices[(edges.first + 1) % n]),
+                         format_vector(f.vertices[edges.second]),
+                         format_vector(f.vertices[(edges.second + 1) % n])));
+  };
+  // Crossing edges first: a symmetric bow tie also has zero signed area, and "intersects
+  // itself" is the useful message for it.
+  if (const auto edges = self_intersection(poly, false)) {
+    intersects(*edges);
+  }
+  const auto lo = poly.lo();
+  const auto hi = poly.hi();
+  const double size = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  if (std::abs(poly.signed_area()) <= 1e-12 * size * size) {
+    fail_key(p, "vertices", "the polygon has zero area (its vertices are aligned or repeated)");
+  }
+  if (const auto edges = self_intersection(poly, true)) {
+    intersects(*edges);
+  }
+  if (make_lattice(f, config_.simulation.dx).empty()) {
+    fail_key(p, "vertices", "the polygon holds no particle at this dx; enlarge it");
+  }
+}
+
+void CaseReader::fill_and_check_fluid(std::size_t i) {
+  const Place p{"fluid", static_cast<int>(i)};
+  auto& f = config_.fluids[i];
+  if (f.type == "box") {
+    check_box(p, f);
+  } else {
+    check_polygon(p, f);
+  }
+  if (f.velocity.empty()) {
+    f.velocity.assign(static_cast<std::size_t>(dim_), 0.0);
+  }
+}
+
+void CaseReader::fill_and_check_walls() {
+  for (std::size_t i = 0; i < config_.walls.size(); ++i) {
+    auto& w = config_.walls[i];
+    const Place p{"wall", static_cast<int>(i)};
+    const double n = norm(w.normal);
+    if (n == 0.0) {
+      fail_key(p, "normal",
+               "a zero vector has no direction; give the normal pointing into "
+               "the fluid, e.g. [0, 1] for a bottom");
+    }
+    for (auto& c : w.normal) {
+      c /= n;
+    }
+    const Place m{"wall.motion", static_cast<int>(i)};
+    if (w.motion.direction.empty()) {
+      w.motion.direction = w.normal;
+    }
+    const double d = norm(w.motion.direction);
+    if (d == 0.0) {
+      fail_key(m, "direction",
+               "a zero vector has no direction; leave it out to move along "
+               "the normal");
+    }
+    for (auto& c : w.motion.direction) {
+      c /= d;
+    }
+  }
+}
+
+/// Default names, then their validity and uniqueness: names label CSV columns and messages.
+void CaseReader::fill_names() {
+  const auto check = [&](std::string_view section, std::vector<std::string*> names) {
+    std::map<std::string, int> seen;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const Place p{section, static_cast<int>(i)};
+      std::string& name = *names[i];
+      if (node_of(p, "name") == nullptr) {
+        name = fmt::format("{}{}", section, i);
+      }
+      const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+      if (!valid) {
+        fail_key(p, "name",
+                 "a name is made of letters, digits, '_', '-' and '.' (it labels "
+                 "output columns)");
+      }
+      if (auto [it, inserted] = seen.emplace(name, static_cast<int>(i)); !inserted) {
+        fail_key(p, "name",
+                 fmt::format("duplicate name: [[{}]] #{} is already called {}; "
+                             "names must be unique",
+                             section, it->second, quote(name)));
+      }
+    }
+  };
+  std::vector<std::string*> names;
+  for (auto& w : config_.walls) {
+    names.push_back(&w.name);
+  }
+  check("wall", names);
+  names.clear();
+  for (auto& pr : config_.probes) {
+    names.push_back(&pr.name);
+  }
+  check("probe", names);
+  names.clear();
+  for (auto& g : config_.gauges) {
+    names.push_back(&g.name);
+  }
+  check("gauge", names);
+}
+
+void CaseReader::check_domain() {
+  const auto& d = config_.domain;
+  const Place p{"domain", -1};
+  if (d.min.empty() != d.max.empty()) {
+    fail_key(p, d.min.empty() ? "min" : "max",
+             "give both min and max of the domain, or neither (automatic)");
+  }
+  for (std::size_t a = 0; a < d.min.size(); ++a) {
+    if (d.min[a] >= d.max[a]) {
+      fail_key(p, "max",
+               fmt::format("must exceed min = {} in every component (component {})",
+                           format_vector(d.min), a));
+    }
+  }
+}
+
+void CaseReader::fill_output() {
+  auto& o = config_.output;
+  if (o.fields.empty()) {
+    for (auto f : find_key("output", "fields")->choices) {
+      o.fields.emplace_back(f);
+    }
+  }
+  // The defaults chain: particle outputs from t_end, samples from the output interval.
+  if (o.interval == 0.0) {
+    o.interval = config_.simulation.t_end / 20.0;
+  }
+  if (o.probe_interval == 0.0) {
+    o.probe_interval = o.interval / 10.0;
+  }
+  if (o.gauge_interval == 0.0) {
+    o.gauge_interval = o.probe_interval;
+  }
+  if (o.diagnostics_interval == 0.0) {
+    o.diagnostics_interval = o.probe_interval;
+  }
+}
+
+void CaseReader::check_blocks_against_walls() const {
+  const double dx = config_.simulation.dx;
+  for (std::size_t i = 0; i < config_.fluids.size(); ++i) {
+    const Lattice lattice = make_lattice(config_.fluids[i], dx);
+    for (const auto& w : config_.walls) {
+      const auto [distance, particle] = nearest_to_plane(lattice, w.point, w.normal);
+      if (distance < -lattice_tolerance * dx) {
+        fail(table_of({"fluid", static_cast<int>(i)}),
+             fmt::format("[[fluid]] #{}: has particles behind wall '{}' (line {}): the particle "
+                         "at {} is {} m on the wrong side of the plane through {} with normal "
+                         "{}; the fluid must be on the side the normal points to",
+                         i, w.name, w.line, format_vector(particle), -distance,
+                         format_vector(w.point), format_vector(w.normal)));
+      }
+    }
+  }
+}
+
+void CaseReader::check_blocks_overlap() const {
+  const double dx = config_.simulation.dx;
+  for (std::size_t i = 0; i < config_.fluids.size(); ++i) {
+    const Lattice lattice = make_lattice(config_.fluids[i], dx);
+    for (std::size_t j = 0; j < config_.fluids.size(); ++j) {
+      if (i == j) {
+        continue;
+      }
+      if (const auto p = particle_inside(lattice, config_.fluids[j], dx)) {
+        const std::size_t later = std::max(i, j);
+        fail(table_of({"fluid", static_cast<int>(later)}),
+             fmt::format("[[fluid]] #{} overlaps [[fluid]] #{} (line {}): the particle at {} "
+                         "belongs to both; blocks must not overlap, or particles would be "
+                         "doubled",
+                         later, std::min(i, j), config_.fluids[std::min(i, j)].line,
+                         format_vector(*p)));
+      }
+    }
+  }
+}
+
+void CaseReader::fill_and_check_c0() {
+  auto& sim = config_.simulation;
+  const Place p{"simulation", -1};
+  const VelocityScales v = velocity_scales(config_);
+  const std::string why =
+      "weakly compressible SPH needs c0 of at least 10 times the largest flow speed, since "
+      "density errors grow like (u/c0)^2";
+  const bool derived = !sim.c0.has_value();
+  if (derived) {
+    if (v.gravity_wave == 0.0) {
+      fail_key(p, "c0",
+               "missing: with zero gravity there is no velocity scale to derive it "
+               "from; give c0 (m/s), at least 10 times the largest expected speed");
+    }
+    sim.c0 = sim.c0_factor * v.gravity_wave;
+  }
+  const double floor_c0 = 3.0 * std::max(v.gravity_wave, v.initial_speed);
+  if (*sim.c0 < floor_c0) {
+    const std::string scale =
+        v.gravity_wave >= v.initial_speed
+            ? fmt::format("3 sqrt(g H) = {:.3g} m/s with H = {:.3g} m", floor_c0, v.height)
+            : fmt::format("3 times the initial speed {:.3g} m/s = {:.3g} m/s", v.initial_speed,
+                          floor_c0);
+    const std::string derived_c0 =
+        derived ? fmt::format("gives c0 = c0_factor sqrt(g H) = {:.3g} m/s, which is ", *sim.c0)
+                : std::string{};
+    const std::string problem =
+        fmt::format("{}far too small: c0 must be at least {}; {}", derived_c0, scale, why);
+    fail_key(p, derived ? "c0_factor" : "c0", problem);
+  }
+}
+
+CaseConfig CaseReader::read(std::string_view text) {
+  parse_text(text);
+  for (const auto& o : override_texts_) {
+    apply_override(o);
+  }
+  check_structure();
+  config_.source = source_;
+  read_sections();
+  auto& sim = config_.simulation;
+  sim.dimension = dim_;
+  if (sim.gravity.empty()) {
+    sim.gravity.assign(static_cast<std::size_t>(dim_), 0.0);
+    sim.gravity.back() = -9.81;
+  }
+  if (config_.fluids.empty()) {
+    fail(nullptr, "no [[fluid]] block: a case needs at least one, e.g.\n  [[fluid]]\n  "
+                  "min = [0.0, 0.0]\n  max = [0.6, 0.3]");
+  }
+  for (std::size_t i = 0; i < config_.fluids.size(); ++i) {
+    fill_and_check_fluid(i);
+  }
+  fill_and_check_walls();
+  fill_names();
+  check_domain();
+  fill_output();
+  check_blocks_against_walls();
+  check_blocks_overlap();
+  fill_and_check_c0();
+  return config_;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+ConstKeyTarget const_target(const CaseConfig& c, std::string_view section, std::size_t i) {
+  if (section == "simulation") {
+    return &c.simulation;
+  }
+  if (section == "scheme") {
+    return &c.scheme;
+  }
+  if (section == "domain") {
+    return &c.domain;
+  }
+  if (section == "output") {
+    return &c.output;
+  }
+  if (section == "fluid") {
+    return &c.fluids[i];
+  }
+  if (section == "wall") {
+    return &c.walls[i];
+  }
+  if (section == "wall.motion") {
+    return &c.walls[i].motion;
+  }
+  if (section == "probe") {
+    return &c.probes[i];
+  }
+  return &c.gauges[i];
+}
+
+void write_keys(std::string& out, const CaseConfig& c, std::string_view section, std::size_t i) {
+  for (const auto* key : section_keys(section)) {
+    const std::string value = format_value(key->get(const_target(c, section, i)));
+    const bool absent = value.empty() || value == "[]";
+    const std::string units = key->units.empty() ? "" : fmt::format(" ({})", key->units);
+    if (absent) {
+      out += fmt::format("# {}: {}{}\n", key->key, key->default_text, units);
+    } else {
+      out += fmt::format("{} = {}{}\n", key->key, value,
+                         units.empty() ? "" : fmt::format("  # {}", key->units));
+    }
+  }
+}
+
+/// Text for a markdown table cell: a bare '|' would end the cell.
+std::string cell(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    out += c == '|' ? std::string("\\|") : std::string(1, c);
+  }
+  return out;
+}
+
+std::string reference_table(const SectionSpec& section) {
+  std::string out = "| key | type | default | units | valid | description |\n"
+                    "|---|---|---|---|---|---|\n";
+  for (const auto* key : section_keys(section.name)) {
+    std::string type = describe_kind(*key);
+    if (key->kind == KeyKind::Vector) {
+      type = "array of `dimension` numbers";
+    } else if (key->kind == KeyKind::Horizontal) {
+      type = "array of `dimension - 1` numbers";
+    }
+    std::string valid = key->range.describe();
+    if (!key->choices.empty()) {
+      std::vector<std::string> c;
+      for (auto ch : key->choices) {
+        c.push_back(fmt::format("`{}`", ch));
+      }
+      valid = (key->kind == KeyKind::ChoiceList ? "any of " : "") + join(c, ", ");
+    }
+    const std::string def = key->presence == Presence::Literal
+                                ? fmt::format("`{}`", key->default_text)
+                                : std::string(key->default_text);
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", key->key, type, cell(def), key->units,
+                       cell(valid), cell(key->description));
+  }
+  return out;
+}
+
+} // namespace
+
+CaseConfig parse_case(std::string_view toml_text, const std::string& source_name,
+                      const std::vector<std::string>& overrides) {
+  return CaseReader(source_name, overrides).read(toml_text);
+}
+
+CaseConfig load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw CaseError(fmt::format("{}: cannot open the case file: {}", path.string(),
+                                std::error_code(errno, std::generic_category()).message()));
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_case(text.str(), path.string(), overrides);
+}
+
+std::vector<std::string> case_warnings(const CaseConfig& c) {
+  std::vector<std::string> out;
+  const double dx = c.simulation.dx;
+  for (std::size_t i = 0; i < c.fluids.size(); ++i) {
+    const auto& f = c.fluids[i];
+    const Lattice lattice = make_lattice(f, dx);
+    for (const auto& w : c.walls) {
+      const double d = nearest_to_plane(lattice, w.point, w.normal).first;
+      if (d < -lattice_tolerance * dx || d >= 2.0 * dx ||
+          std::abs(d - 0.5 * dx) <= lattice_tolerance * dx) {
+        continue;
+      }
+      // For a box facing an axis-aligned wall the fix is exact: put its face on the wall and
+      // keep a whole number of spacings.
+      std::string fix = "move or resize the block so that its particles are dx/2 from the wall";
+      for (std::size_t a = 0; a < w.normal.size() && f.type == "box"; ++a) {
+        if (std::abs(std::abs(w.normal[a]) - 1.0) > 1e-12) {
+          continue;
+        }
+        auto lo = f.min;
+        auto hi = f.max;
+        if (w.normal[a] > 0.0) {
+          lo[a] = w.point[a];
+          hi[a] = lo[a] + std::max(1.0, std::round((f.max[a] - lo[a]) / dx)) * dx;
+        } else {
+          hi[a] = w.point[a];
+          lo[a] = hi[a] - std::max(1.0, std::round((hi[a] - f.min[a]) / dx)) * dx;
+        }
+        fix = fmt::format("resize the block to min = {}, max = {}", format_vector(lo),
+                          format_vector(hi));
+      }
+      out.push_back(fmt::format("{}:{}: [[fluid]] #{}: the initial lattice does not fit wall "
+                                "'{}': particles at {} instead of {} from it; {}",
+                                c.source, f.line, i, w.name, format_mm(d), format_mm(0.5 * dx),
+                                fix));
+    }
+  }
+  if (!c.fluids.empty() && c.simulation.c0) {
+    const VelocityScales v = velocity_scales(c);
+    const double advised = 10.0 * std::max(v.gravity_wave, v.initial_speed);
+    if (*c.simulation.c0 < advised) {
+      out.push_back(fmt::format(
+          "{}: [simulation] c0 = {:.3g} m/s is below the advised {:.3g} m/s (10 times {}); "
+          "density errors grow like (u/c0)^2, so expect pressure noise of order {:.0f} %",
+          c.source, *c.simulation.c0, advised,
+          v.gravity_wave >= v.initial_speed ? "sqrt(g H)" : "the initial speed",
+          100.0 * std::pow(advised / 10.0 / *c.simulation.c0, 2)));
+    }
+  }
+  return out;
+}
+
+std::string to_toml(const CaseConfig& c) {
+  std::string out =
+      fmt::format("# Parameters of {}, every default filled in (docs/case-file.md).\n", c.source);
+  for (const auto& section : case_sections()) {
+    if (section.name == "wall.motion") {
+      continue; // written inside each [[wall]]
+    }
+    std::size_t count = 1;
+    if (section.name == "fluid") {
+      count = c.fluids.size();
+    } else if (section.name == "wall") {
+      count = c.walls.size();
+    } else if (section.name == "probe") {
+      count = c.probes.size();
+    } else if (section.name == "gauge") {
+      count = c.gauges.size();
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      out += section.array ? fmt::format("\n[[{}]]\n", section.name)
+                           : fmt::format("\n[{}]\n", section.name);
+      write_keys(out, c, section.name, i);
+      if (section.name == "wall") {
+        out += "\n[wall.motion]\n";
+        write_keys(out, c, "wall.motion", i);
+      }
+    }
+  }
+  return out;
+}
+
+std::string case_file_reference_markdown() {
+  std::string out =
+      "<!-- Generated by houle::case_file_reference_markdown() from src/io/case_schema.cpp; "
+      "do not edit by hand. -->\n";
+  for (const auto& section : case_sections()) {
+    const std::string header =
+        section.array ? fmt::format("[[{}]]", section.name) : fmt::format("[{}]", section.name);
+    std::string note;
+    if (section.required) {
+      note = section.array ? " (at least one)" : " (required)";
+    } else if (section.array) {
+      note = " (any number)";
+    }
+    out += fmt::format("\n### `{}`{}\n\n{}\n\n", header, note, section.description);
+    out += reference_table(section);
+  }
+  return out;
+}
+
+} // namespace houle

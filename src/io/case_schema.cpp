@@ -1,0 +1,536 @@
+#include "io/case_schema.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <type_traits>
+
+namespace houle {
+
+namespace {
+
+// Storing a parsed value into a field of the matching C++ type. The parser has already checked
+// the value against the key's kind, so std::get cannot fail for a consistent table.
+void assign(double& field, const KeyValue& v) {
+  field = std::get<double>(v);
+}
+void assign(int& field, const KeyValue& v) {
+  field = static_cast<int>(std::get<std::int64_t>(v));
+}
+void assign(bool& field, const KeyValue& v) {
+  field = std::get<bool>(v);
+}
+void assign(std::string& field, const KeyValue& v) {
+  field = std::get<std::string>(v);
+}
+void assign(std::vector<double>& field, const KeyValue& v) {
+  field = std::get<std::vector<double>>(v);
+}
+void assign(std::vector<std::vector<double>>& field, const KeyValue& v) {
+  field = std::get<std::vector<std::vector<double>>>(v);
+}
+void assign(std::vector<std::string>& field, const KeyValue& v) {
+  field = std::get<std::vector<std::string>>(v);
+}
+void assign(std::optional<double>& field, const KeyValue& v) {
+  if (std::holds_alternative<std::monostate>(v)) {
+    field.reset();
+  } else {
+    field = std::get<double>(v);
+  }
+}
+
+KeyValue to_key_value(int v) {
+  return static_cast<std::int64_t>(v);
+}
+KeyValue to_key_value(const std::optional<double>& v) {
+  return v ? KeyValue{*v} : KeyValue{std::monostate{}};
+}
+template <class T> KeyValue to_key_value(const T& v) {
+  return KeyValue{v};
+}
+
+template <class> struct MemberOf;
+template <class S, class T> struct MemberOf<T S::*> { using Struct = S; };
+
+template <auto Member> void set_member(KeyTarget target, const KeyValue& v) {
+  using S = typename MemberOf<decltype(Member)>::Struct;
+  assign(std::get<S*>(target)->*Member, v);
+}
+
+template <auto Member> KeyValue get_member(ConstKeyTarget target) {
+  using S = typename MemberOf<decltype(Member)>::Struct;
+  return to_key_value(std::get<const S*>(target)->*Member);
+}
+
+/// Fills the `set`/`get` pair of a key from a pointer to the member it is stored in.
+template <auto Member> KeySpec bind(KeySpec spec) {
+  spec.set = &set_member<Member>;
+  spec.get = &get_member<Member>;
+  return spec;
+}
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// The table below uses designated initializers and leaves out the members whose defaults fit;
+// GCC 12 still warns about them (GCC bug 96868) although every member has a default.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
+KeyRange positive(std::string_view why) {
+  return {.lo = 0.0, .lo_open = true, .why = why};
+}
+KeyRange non_negative(std::string_view why) {
+  return {.lo = 0.0, .why = why};
+}
+
+std::vector<SectionSpec> make_sections() {
+  return {
+      {"simulation", false, true,
+       "Physical and numerical parameters of the run: resolution, fluid, gravity, time stepping."},
+      {"scheme", false, false,
+       "Switches of the SPH scheme (docs/scheme.md sections 2 and 3). The defaults are the "
+       "paper's scheme with houle's hydrostatic corrections."},
+      {"domain", false, false,
+       "The box particles must stay in: a particle leaving it stops the run. Give both `min` and "
+       "`max`, or neither: the solver then chooses it."},
+      {"output", false, false, "What is written, where, and how often."},
+      {"fluid", true, true,
+       "A block of fluid particles at rest on a square (cubic) lattice of spacing `dx`. A box "
+       "holds the particles `min + (k + 1/2) dx` (per axis) that lie inside it; a polygon "
+       "(2D only) holds the points of the same lattice, anchored at the lower corner of its "
+       "bounding box, that lie inside it. Blocks must not overlap and no particle may lie "
+       "behind a wall."},
+      {"wall", true, false,
+       "A plane slip wall, represented by ghost particles (docs/scheme.md section 3). The fluid "
+       "is on the side the normal points to; for the lattice to fit, a block facing a wall "
+       "should start at the wall so that its first particles are `dx/2` from it."},
+      {"wall.motion", false, false,
+       "Optional sub-table `[wall.motion]` of a `[[wall]]`: its prescribed motion, "
+       "`x_w(t) = x_w(0) + direction * amplitude * ramp(t) * sin(2 pi t / period)` for "
+       "`sinusoidal`."},
+      {"probe", true, false,
+       "A pressure probe: the pressure interpolated at a point, written to probes.csv."},
+      {"gauge", true, false,
+       "A free-surface elevation gauge: the height of the water column above a horizontal "
+       "position, written to gauges.csv."},
+  };
+}
+
+std::vector<KeySpec> make_keys() {
+  return {
+      // [simulation]
+      bind<&SimulationSpec::dimension>(
+          {.section = "simulation",
+           .key = "dimension",
+           .kind = KeyKind::Int,
+           .default_text = "2",
+           .description = "2 for a vertical plane (x, z), 3 for (x, y, z)",
+           .range = {.lo = 2, .hi = 3, .why = "houle simulates 2D and 3D flows only"}}),
+      bind<&SimulationSpec::dx>({.section = "simulation",
+                                 .key = "dx",
+                                 .presence = Presence::Required,
+                                 .default_text = "required",
+                                 .units = "m",
+                                 .description = "particle spacing of the initial lattice",
+                                 .range = positive("the particle spacing in metres")}),
+      bind<&SimulationSpec::eps_over_dx>(
+          {.section = "simulation",
+           .key = "eps_over_dx",
+           .default_text = "1.33",
+           .description = "smoothing length eps over dx; the kernel reaches 3 eps",
+           .range = {.lo = 0.5,
+                     .hi = 3.0,
+                     .why = "below 0.5 a particle has too few neighbours for the kernel sums, "
+                            "above 3 it has thousands and the run is needlessly slow"}}),
+      bind<&SimulationSpec::rho0>({.section = "simulation",
+                                   .key = "rho0",
+                                   .default_text = "1000.0",
+                                   .units = "kg/m^3",
+                                   .description = "reference density of the fluid",
+                                   .range = positive("a density must be positive")}),
+      bind<&SimulationSpec::c0>(
+          {.section = "simulation",
+           .key = "c0",
+           .presence = Presence::Computed,
+           .default_text = "c0_factor * sqrt(g H)",
+           .units = "m/s",
+           .description = "artificial speed of sound; H is the height from the lowest fluid "
+                          "bottom to the highest fluid top. It must be at least 3 sqrt(g H) and "
+                          "3 times the largest initial speed (10 times is advised)",
+           .range = positive("the speed of sound must be positive")}),
+      bind<&SimulationSpec::c0_factor>(
+          {.section = "simulation",
+           .key = "c0_factor",
+           .default_text = "10.0",
+           .description = "c0 = c0_factor * sqrt(g H) when c0 is not given",
+           .range = positive("c0 must be positive")}),
+      bind<&SimulationSpec::gravity>({.section = "simulation",
+                                      .key = "gravity",
+                                      .kind = KeyKind::Vector,
+                                      .presence = Presence::Computed,
+                                      .default_text = "-9.81 along the last axis",
+                                      .units = "m/s^2",
+                                      .description = "gravity vector"}),
+      bind<&SimulationSpec::t_end>({.section = "simulation",
+                                    .key = "t_end",
+                                    .presence = Presence::Required,
+                                    .default_text = "required",
+                                    .units = "s",
+                                    .description = "simulated duration",
+                                    .range = positive("the run must last some time")}),
+      bind<&SimulationSpec::cfl>(
+          {.section = "simulation",
+           .key = "cfl",
+           .default_text = "0.3",
+           .description = "acoustic Courant number C_cfl of dt = C_cfl eps / (c0 + max |u|)",
+           .range = {.lo = 0.0,
+                     .hi = 1.0,
+                     .lo_open = true,
+                     .why = "the explicit scheme is unstable beyond 1 and never advances at 0"}}),
+      bind<&SimulationSpec::force_factor>(
+          {.section = "simulation",
+           .key = "force_factor",
+           .default_text = "0.25",
+           .description = "C_f of the force criterion dt <= C_f sqrt(eps / max |a|)",
+           .range = positive("the time step must be positive")}),
+      bind<&SimulationSpec::integrator>(
+          {.section = "simulation",
+           .key = "integrator",
+           .kind = KeyKind::Choice,
+           .default_text = "\"rk3\"",
+           .description = "time integrator: SSP Runge-Kutta 3 (Shu-Osher) or SSP Runge-Kutta 2",
+           .choices = {"rk3", "rk2"}}),
+      bind<&SimulationSpec::dt_max>({.section = "simulation",
+                                     .key = "dt_max",
+                                     .presence = Presence::Computed,
+                                     .default_text = "no cap",
+                                     .units = "s",
+                                     .description = "upper bound on the time step",
+                                     .range = positive("the time step must be positive")}),
+      // [scheme]
+      bind<&SchemeSpec::density_diffusion>(
+          {.section = "scheme",
+           .key = "density_diffusion",
+           .kind = KeyKind::Choice,
+           .default_text = "\"rusanov\"",
+           .description = "density diffusion term: the Rusanov flux of the paper, or none",
+           .choices = {"rusanov", "none"}}),
+      bind<&SchemeSpec::eta_flux>(
+          {.section = "scheme",
+           .key = "eta_flux",
+           .default_text = "1.0",
+           .description = "coefficient of the Rusanov flux",
+           .range = non_negative("a negative diffusion coefficient is anti-diffusion")}),
+      bind<&SchemeSpec::flux_hydrostatic>(
+          {.section = "scheme",
+           .key = "flux_hydrostatic",
+           .kind = KeyKind::Bool,
+           .default_text = "true",
+           .description = "subtract the hydrostatic density difference from the flux jump"}),
+      bind<&SchemeSpec::ghost_hydrostatic>(
+          {.section = "scheme",
+           .key = "ghost_hydrostatic",
+           .kind = KeyKind::Bool,
+           .default_text = "true",
+           .description = "give ghost particles the hydrostatic density difference"}),
+      bind<&SchemeSpec::artificial_viscosity>(
+          {.section = "scheme",
+           .key = "artificial_viscosity",
+           .default_text = "0.0",
+           .description = "Monaghan artificial viscosity alpha; 0 turns it off",
+           .range = non_negative("a negative viscosity feeds energy into the flow")}),
+      // [domain]
+      bind<&DomainSpec::min>({.section = "domain",
+                              .key = "min",
+                              .kind = KeyKind::Vector,
+                              .presence = Presence::Computed,
+                              .default_text = "automatic",
+                              .units = "m",
+                              .description = "lower corner of the domain"}),
+      bind<&DomainSpec::max>({.section = "domain",
+                              .key = "max",
+                              .kind = KeyKind::Vector,
+                              .presence = Presence::Computed,
+                              .default_text = "automatic",
+                              .units = "m",
+                              .description = "upper corner of the domain"}),
+      // [output]
+      bind<&OutputSpec::dir>({.section = "output",
+                              .key = "dir",
+                              .kind = KeyKind::String,
+                              .default_text = "\"out\"",
+                              .description = "output folder, relative to the working directory"}),
+      bind<&OutputSpec::interval>(
+          {.section = "output",
+           .key = "interval",
+           .presence = Presence::Computed,
+           .default_text = "t_end / 20",
+           .units = "s",
+           .description = "time between particle outputs (VTU); 0 means the default",
+           .range = non_negative("a time interval cannot be negative")}),
+      bind<&OutputSpec::fields>(
+          {.section = "output",
+           .key = "fields",
+           .kind = KeyKind::ChoiceList,
+           .presence = Presence::Computed,
+           .default_text = "every field",
+           .description = "particle fields written besides the position (always written); an "
+                          "empty list means every field",
+           .choices = {"velocity", "density", "pressure", "mass", "id"}}),
+      bind<&OutputSpec::probe_interval>(
+          {.section = "output",
+           .key = "probe_interval",
+           .presence = Presence::Computed,
+           .default_text = "interval / 10",
+           .units = "s",
+           .description = "time between probe samples; 0 means the default",
+           .range = non_negative("a time interval cannot be negative")}),
+      bind<&OutputSpec::gauge_interval>(
+          {.section = "output",
+           .key = "gauge_interval",
+           .presence = Presence::Computed,
+           .default_text = "probe_interval",
+           .units = "s",
+           .description = "time between gauge samples; 0 means the default",
+           .range = non_negative("a time interval cannot be negative")}),
+      bind<&OutputSpec::diagnostics_interval>(
+          {.section = "output",
+           .key = "diagnostics_interval",
+           .presence = Presence::Computed,
+           .default_text = "probe_interval",
+           .units = "s",
+           .description = "time between rows of diagnostics.csv; 0 means the default",
+           .range = non_negative("a time interval cannot be negative")}),
+      // [[fluid]]
+      bind<&FluidSpec::type>({.section = "fluid",
+                              .key = "type",
+                              .kind = KeyKind::Choice,
+                              .default_text = "\"box\"",
+                              .description = "shape of the block: an axis-aligned box, or a "
+                                             "polygon in the (x, z) plane (2D only)",
+                              .choices = {"box", "polygon"}}),
+      bind<&FluidSpec::min>({.section = "fluid",
+                             .key = "min",
+                             .kind = KeyKind::Vector,
+                             .presence = Presence::Computed,
+                             .default_text = "required for box",
+                             .units = "m",
+                             .description = "lower corner of a box"}),
+      bind<&FluidSpec::max>({.section = "fluid",
+                             .key = "max",
+                             .kind = KeyKind::Vector,
+                             .presence = Presence::Computed,
+                             .default_text = "required for box",
+                             .units = "m",
+                             .description = "upper corner of a box"}),
+      bind<&FluidSpec::vertices>(
+          {.section = "fluid",
+           .key = "vertices",
+           .kind = KeyKind::Points2,
+           .presence = Presence::Computed,
+           .default_text = "required for polygon",
+           .units = "m",
+           .description = "at least 3 [x, z] vertices of a simple polygon, in either order"}),
+      bind<&FluidSpec::velocity>({.section = "fluid",
+                                  .key = "velocity",
+                                  .kind = KeyKind::Vector,
+                                  .presence = Presence::Computed,
+                                  .default_text = "zero",
+                                  .units = "m/s",
+                                  .description = "initial velocity"}),
+      bind<&FluidSpec::hydrostatic>(
+          {.section = "fluid",
+           .key = "hydrostatic",
+           .kind = KeyKind::Bool,
+           .default_text = "true",
+           .description = "initial pressure rho0 g (z_top - z) from the block's top if true, "
+                          "zero if false"}),
+      // [[wall]]
+      bind<&WallSpec::name>({.section = "wall",
+                             .key = "name",
+                             .kind = KeyKind::String,
+                             .presence = Presence::Computed,
+                             .default_text = "wall0, wall1, ... by index",
+                             .description = "unique name, used in messages and outputs "
+                                            "(letters, digits, '_', '-', '.')"}),
+      bind<&WallSpec::point>({.section = "wall",
+                              .key = "point",
+                              .kind = KeyKind::Vector,
+                              .presence = Presence::Required,
+                              .default_text = "required",
+                              .units = "m",
+                              .description = "a point of the wall plane at t = 0"}),
+      bind<&WallSpec::normal>(
+          {.section = "wall",
+           .key = "normal",
+           .kind = KeyKind::Vector,
+           .presence = Presence::Required,
+           .default_text = "required",
+           .description = "normal pointing into the fluid; normalised by the parser"}),
+      // [wall.motion]
+      bind<&MotionSpec::type>({.section = "wall.motion",
+                               .key = "type",
+                               .kind = KeyKind::Choice,
+                               .default_text = "\"fixed\"",
+                               .description = "motion law",
+                               .choices = {"fixed", "sinusoidal"}}),
+      bind<&MotionSpec::amplitude>({.section = "wall.motion",
+                                    .key = "amplitude",
+                                    .default_text = "0.0",
+                                    .units = "m",
+                                    .description = "amplitude of the displacement"}),
+      bind<&MotionSpec::period>({.section = "wall.motion",
+                                 .key = "period",
+                                 .default_text = "1.0",
+                                 .units = "s",
+                                 .description = "period of the motion",
+                                 .range = positive("a period must be positive")}),
+      bind<&MotionSpec::ramp_periods>(
+          {.section = "wall.motion",
+           .key = "ramp_periods",
+           .default_text = "0.0",
+           .description = "duration of the smooth start-up ramp, in periods; 0 = no ramp",
+           .range = non_negative("a ramp cannot last a negative time")}),
+      bind<&MotionSpec::direction>(
+          {.section = "wall.motion",
+           .key = "direction",
+           .kind = KeyKind::Vector,
+           .presence = Presence::Computed,
+           .default_text = "the wall normal",
+           .description = "direction of the displacement; normalised by the parser"}),
+      // [[probe]]
+      bind<&ProbeSpec::name>({.section = "probe",
+                              .key = "name",
+                              .kind = KeyKind::String,
+                              .presence = Presence::Computed,
+                              .default_text = "probe0, probe1, ... by index",
+                              .description = "unique name, the column of probes.csv "
+                                             "(letters, digits, '_', '-', '.')"}),
+      bind<&ProbeSpec::point>({.section = "probe",
+                               .key = "point",
+                               .kind = KeyKind::Vector,
+                               .presence = Presence::Required,
+                               .default_text = "required",
+                               .units = "m",
+                               .description = "where the pressure is measured"}),
+      // [[gauge]]
+      bind<&GaugeSpec::name>({.section = "gauge",
+                              .key = "name",
+                              .kind = KeyKind::String,
+                              .presence = Presence::Computed,
+                              .default_text = "gauge0, gauge1, ... by index",
+                              .description = "unique name, the column of gauges.csv "
+                                             "(letters, digits, '_', '-', '.')"}),
+      bind<&GaugeSpec::position>(
+          {.section = "gauge",
+           .key = "position",
+           .kind = KeyKind::Horizontal,
+           .presence = Presence::Required,
+           .default_text = "required",
+           .units = "m",
+           .description = "horizontal coordinates: [x] (or just x) in 2D, [x, y] in 3D"}),
+  };
+}
+
+#pragma GCC diagnostic pop
+
+std::string format_bound(double v) {
+  return fmt::format("{}", v);
+}
+
+} // namespace
+
+bool KeyRange::contains(double v) const {
+  const bool above = lo_open ? v > lo : v >= lo;
+  const bool below = hi_open ? v < hi : v <= hi;
+  return above && below;
+}
+
+bool KeyRange::unbounded() const {
+  return lo == -inf && hi == inf;
+}
+
+std::string KeyRange::describe() const {
+  if (unbounded()) {
+    return "";
+  }
+  if (hi == inf) {
+    return fmt::format("{} {}", lo_open ? ">" : ">=", format_bound(lo));
+  }
+  if (lo == -inf) {
+    return fmt::format("{} {}", hi_open ? "<" : "<=", format_bound(hi));
+  }
+  if (!lo_open && !hi_open && hi - lo == 1.0 && std::floor(lo) == lo) {
+    return fmt::format("{} or {}", format_bound(lo), format_bound(hi)); // integer choices
+  }
+  if (!lo_open && !hi_open) {
+    return fmt::format("{} to {}", format_bound(lo), format_bound(hi));
+  }
+  return fmt::format("{}{}, {}{}", lo_open ? "(" : "[", format_bound(lo), format_bound(hi),
+                     hi_open ? ")" : "]");
+}
+
+const std::vector<SectionSpec>& case_sections() {
+  static const std::vector<SectionSpec> sections = make_sections();
+  return sections;
+}
+
+const std::vector<KeySpec>& case_keys() {
+  static const std::vector<KeySpec> keys = make_keys();
+  return keys;
+}
+
+const SectionSpec* find_section(std::string_view name) {
+  for (const auto& s : case_sections()) {
+    if (s.name == name) {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
+const KeySpec* find_key(std::string_view section, std::string_view key) {
+  for (const auto& k : case_keys()) {
+    if (k.section == section && k.key == key) {
+      return &k;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<const KeySpec*> section_keys(std::string_view section) {
+  std::vector<const KeySpec*> out;
+  for (const auto& k : case_keys()) {
+    if (k.section == section) {
+      out.push_back(&k);
+    }
+  }
+  return out;
+}
+
+std::string describe_kind(const KeySpec& key) {
+  switch (key.kind) {
+  case KeyKind::Float:
+    return "number";
+  case KeyKind::Int:
+    return "integer";
+  case KeyKind::Bool:
+    return "boolean";
+  case KeyKind::String:
+    return "string";
+  case KeyKind::Choice:
+    return "string";
+  case KeyKind::ChoiceList:
+    return "array of strings";
+  case KeyKind::Vector:
+    return "vector";
+  case KeyKind::Horizontal:
+    return "horizontal vector";
+  case KeyKind::Points2:
+    return "array of [x, z]";
+  }
+  return "?";
+}
+
+} // namespace houle

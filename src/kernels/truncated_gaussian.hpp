@@ -1,0 +1,49 @@
+#pragma once
+// The paper's kernel: a Gaussian truncated at 3 eps and shifted so that it vanishes there
+// (seed eq. 1; scheme.md 1). The normalisation N_d makes its integral exactly one.
+#include <cmath>
+#include <numbers>
+
+namespace houle {
+
+template <int D> class TruncatedGaussian {
+public:
+  static constexpr double kSupport = 3.0; ///< cut-off radius in units of eps
+
+  explicit TruncatedGaussian(double eps)
+      : eps_(eps), inv_eps2_(1.0 / (eps * eps)), inv_norm_(1.0 / normalisation(eps)),
+        grad_scale_(-2.0 * inv_eps2_ * inv_norm_), radius_(kSupport * eps),
+        radius2_(radius_ * radius_) {}
+
+  /// N_d of scheme.md 1, exact for the truncated and shifted Gaussian.
+  static double normalisation(double eps) {
+    const double e9 = std::exp(-9.0);
+    if constexpr (D == 2) {
+      return std::numbers::pi * eps * eps * (1.0 - 10.0 * e9);
+    } else {
+      const double pi = std::numbers::pi;
+      return std::pow(pi, 1.5) * eps * eps * eps * std::erf(3.0) -
+             4.0 * pi * eps * eps * eps * e9 * (1.5 + 9.0);
+    }
+  }
+
+  double eps() const { return eps_; }
+  double radius() const { return radius_; }   ///< 3 eps, the neighbour search radius
+  double radius2() const { return radius2_; }
+
+  /// W(r) given r^2; zero at and beyond 3 eps.
+  double value(double r2) const {
+    if (r2 >= radius2_) return 0.0;
+    return (std::exp(-r2 * inv_eps2_) - kExpMinus9) * inv_norm_;
+  }
+
+  /// F(r) such that grad_i W_ij = F(r) x_ij (scheme.md 1); F < 0 inside the support.
+  /// The caller guarantees r2 < radius2().
+  double gradient_factor(double r2) const { return grad_scale_ * std::exp(-r2 * inv_eps2_); }
+
+private:
+  static inline const double kExpMinus9 = std::exp(-9.0);
+  double eps_, inv_eps2_, inv_norm_, grad_scale_, radius_, radius2_;
+};
+
+} // namespace houle

@@ -1,0 +1,141 @@
+#include "sim/case_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/fluid_lattice.hpp"
+
+namespace houle {
+
+double water_depth(const CaseConfig& c) {
+  const std::size_t vert = static_cast<std::size_t>(c.simulation.dimension - 1);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const FluidSpec& f : c.fluids) {
+    std::vector<double> a, b;
+    fluid_bounds(f, c.simulation.dimension, a, b);
+    lo = std::min(lo, a[vert]);
+    hi = std::max(hi, b[vert]);
+  }
+  return c.fluids.empty() ? 0.0 : hi - lo;
+}
+
+double gravity_magnitude(const CaseConfig& c) {
+  double g2 = 0.0;
+  for (double v : c.simulation.gravity) g2 += v * v;
+  return std::sqrt(g2);
+}
+
+double sound_speed(const CaseConfig& c) {
+  if (c.simulation.c0) return *c.simulation.c0;
+  return c.simulation.c0_factor * std::sqrt(gravity_magnitude(c) * water_depth(c));
+}
+
+std::shared_ptr<const WallMotion> make_motion(const MotionSpec& m) {
+  if (m.type == "fixed") return nullptr;
+  if (m.type == "sinusoidal")
+    return std::make_shared<SinusoidalMotion>(m.amplitude, m.period, m.ramp_periods);
+  throw std::invalid_argument("unknown wall motion type '" + m.type + "'");
+}
+
+template <int D> ParticleSet<D> make_particles(const CaseConfig& c) {
+  const SimulationSpec& s = c.simulation;
+  const TaitEos eos(s.rho0, sound_speed(c));
+  const double g_vert = -s.gravity[static_cast<std::size_t>(D - 1)];
+  const double cell_volume = std::pow(s.dx, D);
+  ParticleSet<D> p;
+  for (const FluidSpec& f : c.fluids) {
+    std::vector<double> lo, hi;
+    fluid_bounds(f, D, lo, hi);
+    const double top = hi[static_cast<std::size_t>(D - 1)];
+    const Vec<D> u0 = f.velocity.empty() ? Vec<D>::zero() : to_vec<D>(f.velocity);
+    for_each_lattice_point(f, D, s.dx, [&](const std::vector<double>& x) {
+      const Vec<D> pos = to_vec<D>(x);
+      // Hydrostatic pressure below the block's top, P = rho0 g (z_top - z); density from Tait.
+      const double pressure = f.hydrostatic ? s.rho0 * g_vert * (top - pos[D - 1]) : 0.0;
+      const double rho = eos.density(std::max(pressure, 0.0));
+      // Mass rho dx^D: every particle starts with the volume of its lattice cell.
+      p.push_back(pos, u0, rho, rho * cell_volume);
+    });
+  }
+  return p;
+}
+
+template <int D> std::vector<Wall<D>> make_walls(const CaseConfig& c) {
+  std::vector<Wall<D>> walls;
+  for (const WallSpec& w : c.walls) {
+    Wall<D> wall;
+    wall.name = w.name;
+    wall.point0 = to_vec<D>(w.point);
+    wall.normal = to_vec<D>(w.normal);
+    wall.normal *= 1.0 / norm(wall.normal);
+    wall.direction = w.motion.direction.empty() ? wall.normal : to_vec<D>(w.motion.direction);
+    wall.direction *= 1.0 / norm(wall.direction);
+    wall.motion = make_motion(w.motion);
+    walls.push_back(std::move(wall));
+  }
+  return walls;
+}
+
+template <int D> void domain_box(const CaseConfig& c, Vec<D>& lo, Vec<D>& hi) {
+  if (!c.domain.min.empty() && !c.domain.max.empty()) {
+    lo = to_vec<D>(c.domain.min);
+    hi = to_vec<D>(c.domain.max);
+    return;
+  }
+  // Automatic: the bounding box of the fluid blocks and wall points, enlarged on every side by
+  // its largest size.
+  for (int k = 0; k < D; ++k) {
+    lo[k] = INFINITY;
+    hi[k] = -INFINITY;
+  }
+  for (const FluidSpec& f : c.fluids) {
+    std::vector<double> a, b;
+    fluid_bounds(f, D, a, b);
+    for (int k = 0; k < D; ++k) {
+      lo[k] = std::min(lo[k], a[static_cast<std::size_t>(k)]);
+      hi[k] = std::max(hi[k], b[static_cast<std::size_t>(k)]);
+    }
+  }
+  for (const WallSpec& w : c.walls)
+    for (int k = 0; k < D; ++k) {
+      lo[k] = std::min(lo[k], w.point[static_cast<std::size_t>(k)]);
+      hi[k] = std::max(hi[k], w.point[static_cast<std::size_t>(k)]);
+    }
+  double size = 0.0;
+  for (int k = 0; k < D; ++k) size = std::max(size, hi[k] - lo[k]);
+  for (int k = 0; k < D; ++k) {
+    lo[k] -= size;
+    hi[k] += size;
+  }
+}
+
+template <int D> Solver<D> make_solver(const CaseConfig& c) {
+  const SimulationSpec& s = c.simulation;
+  SolverOptions o;
+  o.dx = s.dx;
+  o.eps = s.eps_over_dx * s.dx;
+  o.rho0 = s.rho0;
+  o.c0 = sound_speed(c);
+  o.integrator = s.integrator;
+  o.limits = {s.cfl, s.force_factor};
+  if (s.dt_max) o.dt_max = *s.dt_max;
+  o.eta_flux = c.scheme.density_diffusion == "none" ? 0.0 : c.scheme.eta_flux;
+  o.flux_hydrostatic = c.scheme.flux_hydrostatic;
+  o.ghost_hydrostatic = c.scheme.ghost_hydrostatic;
+  o.alpha_viscosity = c.scheme.artificial_viscosity;
+  Vec<D> lo, hi;
+  domain_box<D>(c, lo, hi);
+  return Solver<D>(make_particles<D>(c), make_walls<D>(c), to_vec<D>(s.gravity), o, lo, hi);
+}
+
+template ParticleSet<2> make_particles<2>(const CaseConfig&);
+template ParticleSet<3> make_particles<3>(const CaseConfig&);
+template std::vector<Wall<2>> make_walls<2>(const CaseConfig&);
+template std::vector<Wall<3>> make_walls<3>(const CaseConfig&);
+template void domain_box<2>(const CaseConfig&, Vec<2>&, Vec<2>&);
+template void domain_box<3>(const CaseConfig&, Vec<3>&, Vec<3>&);
+template Solver<2> make_solver<2>(const CaseConfig&);
+template Solver<3> make_solver<3>(const CaseConfig&);
+
+} // namespace houle

@@ -1,0 +1,35 @@
+#pragma once
+// From a validated case description to a ready solver: particles on their lattice with the
+// hydrostatic initial density, walls with their motions, the sound speed and the domain.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "io/case_config.hpp"
+#include "sim/solver.hpp"
+
+namespace houle {
+
+/// Largest water depth H: highest fluid top minus lowest fluid bottom (vertical axis).
+double water_depth(const CaseConfig& c);
+/// |g|.
+double gravity_magnitude(const CaseConfig& c);
+/// c0 as given, or c0_factor * sqrt(g H).
+double sound_speed(const CaseConfig& c);
+
+template <int D> Vec<D> to_vec(const std::vector<double>& v) {
+  Vec<D> r;
+  for (int k = 0; k < D; ++k) r[k] = v[static_cast<std::size_t>(k)];
+  return r;
+}
+
+/// The wall motion law of a spec, or null for a fixed wall.
+std::shared_ptr<const WallMotion> make_motion(const MotionSpec& m);
+
+template <int D> ParticleSet<D> make_particles(const CaseConfig& c);
+template <int D> std::vector<Wall<D>> make_walls(const CaseConfig& c);
+template <int D> Solver<D> make_solver(const CaseConfig& c);
+/// The box outside which a particle counts as escaped (domain.min/max, or automatic).
+template <int D> void domain_box(const CaseConfig& c, Vec<D>& lo, Vec<D>& hi);
+
+} // namespace houle

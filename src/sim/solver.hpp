@@ -1,0 +1,232 @@
+#pragma once
+// The SPH solver for one domain: the fluid particles, the walls, and one time step of the scheme
+// (ghosts -> neighbour view -> pair loop -> Runge-Kutta update -> wall safeguard). Everything
+// physical is delegated to the small components it composes; this file is only the sequence.
+#include <cmath>
+#include <cstdint>
+#include <fmt/format.h>
+#include <functional>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "boundary/ghosts.hpp"
+#include "boundary/wall.hpp"
+#include "core/particles.hpp"
+#include "integrate/ssp_runge_kutta.hpp"
+#include "integrate/time_step.hpp"
+#include "kernels/truncated_gaussian.hpp"
+#include "neighbors/neighbor_view.hpp"
+#include "neighbors/pair_loop.hpp"
+#include "physics/fluid_rates.hpp"
+#include "physics/tait_eos.hpp"
+
+namespace houle {
+
+/// A numerical blow-up: NaN/Inf or a particle leaving the domain. The message says when, where
+/// and which quantity.
+class BlowUp : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SolverOptions {
+  double dx = 0.0;
+  double eps = 0.0;
+  double rho0 = 1000.0;
+  double c0 = 0.0;
+  std::string integrator = "rk3";
+  TimeStepLimits limits;
+  double dt_max = std::numeric_limits<double>::infinity();
+  double eta_flux = 1.0;
+  bool flux_hydrostatic = true;
+  bool ghost_hydrostatic = true;
+  double alpha_viscosity = 0.0;
+};
+
+template <int D> class Solver {
+public:
+  Solver(ParticleSet<D> particles, std::vector<Wall<D>> walls, const Vec<D>& gravity,
+         const SolverOptions& opt, const Vec<D>& domain_min, const Vec<D>& domain_max)
+      : p_(std::move(particles)), walls_(std::move(walls)), g_(gravity), opt_(opt),
+        kernel_(opt.eps), eos_(opt.rho0, opt.c0), stages_(ssp_stages(opt.integrator)),
+        domain_min_(domain_min), domain_max_(domain_max) {
+    dudt_.resize(p_.size());
+    drhodt_.resize(p_.size());
+    neighbours_.resize(p_.size());
+  }
+
+  // --- state -------------------------------------------------------------------------------
+  const ParticleSet<D>& particles() const { return p_; }
+  ParticleSet<D>& particles() { return p_; }
+  const std::vector<Wall<D>>& walls() const { return walls_; }
+  const TruncatedGaussian<D>& kernel() const { return kernel_; }
+  const TaitEos& eos() const { return eos_; }
+  const Vec<D>& gravity() const { return g_; }
+  const SolverOptions& options() const { return opt_; }
+  double time() const { return t_; }
+  std::uint64_t step_count() const { return step_; }
+  double last_dt() const { return dt_; }
+  std::uint64_t pair_interactions() const { return pairs_; }
+  std::uint64_t rhs_evaluations() const { return rhs_evals_; }
+  std::uint64_t wall_crossings() const { return crossings_; }
+  std::size_t max_ghosts() const { return max_ghosts_; }
+  const std::vector<Vec<D>>& acceleration() const { return dudt_; }
+  const std::vector<double>& density_rate() const { return drhodt_; }
+  void set_time(double t) { t_ = t; }
+
+  /// Wall positions at time t.
+  std::vector<WallState<D>> wall_states(double t) const {
+    std::vector<WallState<D>> s;
+    s.reserve(walls_.size());
+    for (const auto& w : walls_) s.push_back(w.at(t));
+    return s;
+  }
+
+  /// Ghosts and neighbour view of the current particles at time t (used by probes and gauges).
+  const NeighborView<D>& build_view(double t) {
+    GhostOptions go{kernel_.radius(), opt_.ghost_hydrostatic, opt_.rho0 / (opt_.c0 * opt_.c0)};
+    build_ghosts(p_, wall_states(t), g_, go, ghosts_);
+    max_ghosts_ = std::max(max_ghosts_, ghosts_.size());
+    view_.build(p_, ghosts_, eos_, kernel_.radius());
+    return view_;
+  }
+  const NeighborView<D>& view() const { return view_; }
+
+  /// Evaluates the right-hand side (dudt, drhodt) of the current particles at time t.
+  void compute_rates(double t) {
+    build_view(t);
+    FluidRatesOptions fo{opt_.eta_flux, opt_.flux_hydrostatic, opt_.rho0 / (opt_.c0 * opt_.c0),
+                         opt_.alpha_viscosity, opt_.eps};
+    FluidRates<D> rates(view_, g_, fo, dudt_, drhodt_, neighbours_);
+    for_each_fluid_pair(view_, kernel_, rates);
+    std::uint64_t pairs = 0;
+    for (std::uint32_t n : neighbours_) pairs += n;
+    pairs_ += pairs;
+    ++rhs_evals_;
+    if (acceleration_hook_) acceleration_hook_(t, p_, dudt_);
+  }
+
+  /// A hook that may modify the accelerations after each evaluation (damping zones).
+  using AccelerationHook = std::function<void(double, const ParticleSet<D>&, std::vector<Vec<D>>&)>;
+  void set_acceleration_hook(AccelerationHook h) { acceleration_hook_ = std::move(h); }
+
+  /// Called after build_view at the start of each step, with the step's initial state: the
+  /// moment to sample probes at time t without an extra neighbour search.
+  using ViewHook = std::function<void(double, const NeighborView<D>&)>;
+
+  /// Advances one time step, never beyond t_stop. Returns the dt used.
+  double step(double t_stop, const ViewHook& on_initial_view = {}) {
+    compute_rates(t_);
+    if (on_initial_view) on_initial_view(t_, view_);
+    double max_u2 = 0.0, max_a2 = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      max_u2 = std::max(max_u2, norm2(p_.vel[i]));
+      max_a2 = std::max(max_a2, norm2(dudt_[i]));
+    }
+    double dt = adaptive_time_step(opt_.limits, opt_.eps, opt_.c0, std::sqrt(max_u2),
+                                   std::sqrt(max_a2));
+    dt = std::min(dt, opt_.dt_max);
+    // Land exactly on t_stop rather than overshoot it; avoid a tiny last step.
+    if (t_ + dt >= t_stop) {
+      dt = t_stop - t_;
+    } else if (t_ + 1.5 * dt > t_stop) {
+      dt = 0.5 * (t_stop - t_);
+    }
+    pos0_ = p_.pos;
+    vel0_ = p_.vel;
+    rho0_ = p_.rho;
+    for (std::size_t s = 0; s < stages_.size(); ++s) {
+      const SspStage& st = stages_[s];
+      if (s > 0) compute_rates(t_ + st.time_offset * dt);
+      const double a = st.alpha, b = 1.0 - st.alpha;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < p_.size(); ++i) {
+        const Vec<D> x = p_.pos[i] + p_.vel[i] * dt;
+        const Vec<D> u = p_.vel[i] + dudt_[i] * dt;
+        const double r = p_.rho[i] + drhodt_[i] * dt;
+        p_.pos[i] = pos0_[i] * a + x * b;
+        p_.vel[i] = vel0_[i] * a + u * b;
+        p_.rho[i] = rho0_[i] * a + r * b;
+      }
+      // Wall positions at the end of this stage: t + dt for the first two RK3 stages' updates
+      // (the third lands at t + dt as well).
+      crossings_ += reflect_crossings(p_, wall_states(t_ + stage_end_offset(s) * dt));
+    }
+    t_ += dt;
+    dt_ = dt;
+    ++step_;
+    check_state();
+    if (step_ % kReorderInterval == 0) reorder();
+    return dt;
+  }
+
+  /// Reorders the particles by cell for memory locality (a counting sort, stable).
+  void reorder() {
+    CellGrid<D> g;
+    g.build(p_.pos.data(), p_.size(), kernel_.radius());
+    p_.permute(g.order());
+  }
+
+private:
+  static constexpr std::uint64_t kReorderInterval = 10;
+
+  /// Time (in units of dt after t^n) of the state produced by stage s: every Shu-Osher stage of
+  /// RK2/RK3 produces a state at t + dt except the second of RK3 (t + dt/2).
+  double stage_end_offset(std::size_t s) const {
+    if (stages_.size() == 3 && s == 1) return 0.5;
+    return 1.0;
+  }
+
+  void check_state() const {
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      const char* what = nullptr;
+      for (int k = 0; k < D && !what; ++k) {
+        if (!std::isfinite(p_.pos[i][k])) what = "position is not finite";
+        else if (!std::isfinite(p_.vel[i][k])) what = "velocity is not finite";
+      }
+      if (!what && !std::isfinite(p_.rho[i])) what = "density is not finite";
+      if (!what && !(p_.rho[i] > 0.0)) what = "density is not positive";
+      if (!what)
+        for (int k = 0; k < D && !what; ++k)
+          if (p_.pos[i][k] < domain_min_[k] || p_.pos[i][k] > domain_max_[k])
+            what = "particle left the domain";
+      if (what) throw BlowUp(describe(i, what));
+    }
+  }
+
+  std::string describe(std::size_t i, const char* what) const {
+    std::string pos, vel;
+    for (int k = 0; k < D; ++k) {
+      pos += fmt::format(" {:.6g}", p_.pos[i][k]);
+      vel += fmt::format(" {:.6g}", p_.vel[i][k]);
+    }
+    return fmt::format("numerical blow-up at t = {:.6g} s, step {}: particle {}: {} (position{}, "
+                       "velocity{}, density {:.6g})",
+                       t_, step_, p_.id[i], what, pos, vel, p_.rho[i]);
+  }
+
+  ParticleSet<D> p_;
+  std::vector<Wall<D>> walls_;
+  Vec<D> g_;
+  SolverOptions opt_;
+  TruncatedGaussian<D> kernel_;
+  TaitEos eos_;
+  std::span<const SspStage> stages_;
+  Vec<D> domain_min_, domain_max_;
+
+  GhostSet<D> ghosts_;
+  NeighborView<D> view_;
+  std::vector<Vec<D>> dudt_, pos0_, vel0_;
+  std::vector<double> drhodt_, rho0_;
+  std::vector<std::uint32_t> neighbours_;
+  AccelerationHook acceleration_hook_;
+
+  double t_ = 0.0, dt_ = 0.0;
+  std::uint64_t step_ = 0, pairs_ = 0, rhs_evals_ = 0, crossings_ = 0;
+  std::size_t max_ghosts_ = 0;
+};
+
+} // namespace houle
