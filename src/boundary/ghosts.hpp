@@ -71,18 +71,22 @@ void build_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& wall
 }
 
 /// Safeguard of scheme.md 3: a particle found behind a wall is mirrored back in front of it, its
-/// normal velocity relative to the wall reversed. Returns the number of such crossings.
+/// normal velocity relative to the wall reversed. Returns the number of such crossings; when
+/// `per_wall` is given, adds each wall's count to its entry.
 template <int D>
-std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>& walls) {
+std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
+                              std::vector<std::uint64_t>* per_wall = nullptr) {
   std::size_t crossings = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    for (const WallState<D>& w : walls) {
+    for (std::size_t k = 0; k < walls.size(); ++k) {
+      const WallState<D>& w = walls[k];
       const double d = w.distance(p.pos[i]);
       if (d >= 0.0) continue;
       p.pos[i] -= w.normal * (2.0 * d);
       const double un = dot(p.vel[i] - w.velocity, w.normal);
       if (un < 0.0) p.vel[i] -= w.normal * (2.0 * un);
       ++crossings;
+      if (per_wall) ++(*per_wall)[k];
     }
   }
   return crossings;

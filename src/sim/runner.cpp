@@ -189,7 +189,10 @@ private:
         s.wall_seconds > 0 ? static_cast<double>(s.fluid_particles * s.steps) / s.wall_seconds : 0.0;
     j["pair_interactions_per_second"] =
         s.wall_seconds > 0 ? static_cast<double>(s.pair_interactions) / s.wall_seconds : 0.0;
-    j["wall_crossings"] = s.wall_crossings;
+    nlohmann::ordered_json per_wall;
+    for (std::size_t k = 0; k < solver_.walls().size(); ++k)
+      per_wall[solver_.walls()[k].name] = solver_.wall_crossings_per_wall()[k];
+    j["wall_crossings"] = {{"total", s.wall_crossings}, {"per_wall", per_wall}};
     j["threads"] = s.threads;
     j["version"] = kVersion;
     j["git_revision"] = kGitRevision;

@@ -56,6 +56,7 @@ public:
     dudt_.resize(p_.size());
     drhodt_.resize(p_.size());
     neighbours_.resize(p_.size());
+    crossings_per_wall_.assign(walls_.size(), 0);
   }
 
   // --- state -------------------------------------------------------------------------------
@@ -72,6 +73,8 @@ public:
   std::uint64_t pair_interactions() const { return pairs_; }
   std::uint64_t rhs_evaluations() const { return rhs_evals_; }
   std::uint64_t wall_crossings() const { return crossings_; }
+  /// Crossings counted per wall, in the order of walls().
+  const std::vector<std::uint64_t>& wall_crossings_per_wall() const { return crossings_per_wall_; }
   std::size_t max_ghosts() const { return max_ghosts_; }
   const std::vector<Vec<D>>& acceleration() const { return dudt_; }
   const std::vector<double>& density_rate() const { return drhodt_; }
@@ -153,7 +156,8 @@ public:
       }
       // Wall positions at the end of this stage: t + dt for the first two RK3 stages' updates
       // (the third lands at t + dt as well).
-      crossings_ += reflect_crossings(p_, wall_states(t_ + stage_end_offset(s) * dt));
+      crossings_ +=
+          reflect_crossings(p_, wall_states(t_ + stage_end_offset(s) * dt), &crossings_per_wall_);
     }
     t_ += dt;
     dt_ = dt;
@@ -222,6 +226,7 @@ private:
   std::vector<Vec<D>> dudt_, pos0_, vel0_;
   std::vector<double> drhodt_, rho0_;
   std::vector<std::uint32_t> neighbours_;
+  std::vector<std::uint64_t> crossings_per_wall_;
   AccelerationHook acceleration_hook_;
 
   double t_ = 0.0, dt_ = 0.0;

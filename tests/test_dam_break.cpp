@@ -1,0 +1,49 @@
+// 2D dam break (cases/dam_break_2d.toml at dx = 0.01 m): a column H = 0.3 m high and 0.6 m wide
+// collapses towards a wall 1.61 m from the back of the tank. Two references:
+//  - Ritter's dry-bed solution, x_front = x0 + 2 sqrt(g H) t, is an upper bound: a real front is
+//    slowed by the collapse of the column and the bed;
+//  - the arrival time at the downstream wall measured by Lobovsky et al. (2014) in this geometry,
+//    t sqrt(g/H) = 2.46 (scheme.md 9). Tolerance 5 %: the arrival is read on particle positions
+//    at a resolution of H/30, and the experimental gate opening adds its own spread.
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "shipped_case.hpp"
+#include "sim/case_setup.hpp"
+
+namespace houle {
+namespace {
+
+TEST(DamBreak, FrontBehindRitterAndArrivesWithLobovsky) {
+  constexpr double kH = 0.3, kG = 9.81, kX0 = 0.6, kWall = 1.61, kDx = 0.01;
+  const double t_scale = std::sqrt(kH / kG);
+  const CaseConfig c = test::shipped_case(
+      "dam_break_2d.toml",
+      {"simulation.dx=0.01", "simulation.t_end=" + std::to_string(2.8 * t_scale)});
+  Solver<2> s = make_solver<2>(c);
+  double arrival = NAN, worst_ritter_margin = INFINITY;
+  while (s.time() < c.simulation.t_end) {
+    s.step(c.simulation.t_end);
+    double front = 0.0;
+    for (const auto& x : s.particles().pos) front = std::max(front, x[0]);
+    // Ritter's front, less half a spacing: particles sit dx/2 inside the block at t = 0.
+    const double ritter = kX0 + 2.0 * std::sqrt(kG * kH) * s.time();
+    worst_ritter_margin = std::min(worst_ritter_margin, ritter - front);
+    if (std::isnan(arrival) && front >= kWall - kDx) arrival = s.time() / t_scale;
+  }
+  EXPECT_GT(worst_ritter_margin, 0.0) << "the SPH front outran Ritter's dry-bed front";
+  ASSERT_FALSE(std::isnan(arrival)) << "the front never reached the wall";
+  EXPECT_NEAR(arrival, 2.46, 0.05 * 2.46);
+  // No particle may end behind a wall. Crossings caught and mirrored back by the safeguard of
+  // scheme.md 3 are counted and reported (a known weakness near the thin front, see
+  // docs/validation/dam-break.md), not hidden.
+  for (const auto& w : s.wall_states(s.time()))
+    for (const auto& x : s.particles().pos) ASSERT_GE(w.distance(x), 0.0);
+  RecordProperty("arrival_t_sqrt_g_over_H", std::to_string(arrival));
+  std::printf("[ measured ] dam break arrival at the wall: t sqrt(g/H) = %.3f (Lobovsky 2.46), "
+              "wall crossings %llu\n",
+              arrival, static_cast<unsigned long long>(s.wall_crossings()));
+}
+
+} // namespace
+} // namespace houle
