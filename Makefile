@@ -32,8 +32,9 @@ build: deps $(BUILD)/CMakeCache.txt
 demo: build
 	@scripts/demo.sh $(HOULE)
 
+# Tests run in parallel, one OpenMP thread each: oversubscribed OpenMP threads spin and crawl.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive ctest --output-on-failure -j $(JOBS)
 
 bench: build
 	$(BUILD)/houle_bench --benchmark_counters_tabular=true
