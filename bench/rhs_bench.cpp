@@ -180,7 +180,7 @@ template <int D> void pair_loop(benchmark::State& state) {
   Solver<D>& s = block<D>();
   const NeighborView<D>& view = s.build_view(0.0);
   const SolverOptions& o = s.options();
-  const FluidRatesOptions fo{o.eta_flux, o.flux_hydrostatic, o.rho0 / (o.c0 * o.c0),
+  const FluidRatesOptions fo{o.eta_flux, o.flux_jump, o.rho0 / (o.c0 * o.c0),
                              o.alpha_viscosity, o.eps};
   const std::size_t nf = s.particles().size();
   std::vector<Vec<D>> dudt(nf);

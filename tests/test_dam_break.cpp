@@ -39,10 +39,16 @@ TEST(DamBreak, FrontBehindRitterAndArrivesWithLobovsky) {
   // docs/validation/dam-break.md), not hidden.
   for (const auto& w : s.wall_states(s.time()))
     for (const auto& x : s.particles().pos) ASSERT_GE(w.distance(x), 0.0);
+  // The wall is tight: what the safeguard catches are particles sliding on the wall at distance
+  // ~0 (the toe of the column on the bottom) or pressed onto it at the impact, not particles
+  // passing through. Bound: a tenth of a spacing, far below the dx/2 at which particles start
+  // from a wall (measured: 0.024 dx, at the impact on the downstream wall).
+  EXPECT_LT(s.max_wall_penetration(), 0.1 * kDx);
   RecordProperty("arrival_t_sqrt_g_over_H", std::to_string(arrival));
   std::printf("[ measured ] dam break arrival at the wall: t sqrt(g/H) = %.3f (Lobovsky 2.46), "
-              "wall crossings %llu\n",
-              arrival, static_cast<unsigned long long>(s.wall_crossings()));
+              "wall crossings %llu, deepest %.2e m (%.4f dx)\n",
+              arrival, static_cast<unsigned long long>(s.wall_crossings()),
+              s.max_wall_penetration(), s.max_wall_penetration() / kDx);
 }
 
 } // namespace

@@ -18,7 +18,7 @@
 #include "kernels/truncated_gaussian.hpp"
 #include "neighbors/neighbor_view.hpp"
 #include "neighbors/pair_loop.hpp"
-#include "physics/fluid_rates.hpp"
+#include "physics/evaluate_rates.hpp"
 #include "physics/tait_eos.hpp"
 
 namespace houle_test {
@@ -138,8 +138,7 @@ Rates<D> evaluate_rates(const houle::ParticleSet<D>& p, const houle::GhostSet<D>
   r.dudt.assign(p.size(), Vec<D>::zero());
   r.drhodt.assign(p.size(), 0.0);
   r.neighbours.assign(p.size(), 0);
-  houle::FluidRates<D> rates(view, gravity, opt, r.dudt, r.drhodt, r.neighbours);
-  houle::for_each_fluid_pair(view, kernel, rates);
+  houle::evaluate_fluid_rates(view, kernel, gravity, opt, r.dudt, r.drhodt, r.neighbours);
   return r;
 }
 
@@ -147,7 +146,7 @@ Rates<D> evaluate_rates(const houle::ParticleSet<D>& p, const houle::GhostSet<D>
 inline houle::FluidRatesOptions scheme_options(const houle::TaitEos& eos, double eps) {
   houle::FluidRatesOptions o;
   o.eta_flux = 1.0;
-  o.flux_hydrostatic = true;
+  o.jump = houle::FluxJump::hydrostatic;
   o.compressibility = eos.rho0() / (eos.c0() * eos.c0());
   o.alpha_viscosity = 0.0;
   o.eps = eps;

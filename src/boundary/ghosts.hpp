@@ -4,6 +4,7 @@
 // the mirrors of its mirrors (a 2D corner: 3 ghosts; a 3D corner: 7). Ghosts carry the mass of
 // their source, the mirrored normal velocity (relative to the wall) and, by default, the
 // hydrostatically corrected density rho_g = rho_i + (rho0 / c0^2) (g - a_w) . (x_g - x_i).
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -70,12 +71,18 @@ void build_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& wall
   }
 }
 
+/// What the wall safeguard caught: crossings per wall and the deepest penetration (m).
+struct CrossingStats {
+  std::vector<std::uint64_t> per_wall;
+  double max_depth = 0.0;
+};
+
 /// Safeguard of scheme.md 3: a particle found behind a wall is mirrored back in front of it, its
-/// normal velocity relative to the wall reversed. Returns the number of such crossings; when
-/// `per_wall` is given, adds each wall's count to its entry.
+/// normal velocity relative to the wall reversed (if it still points into the wall). Returns the
+/// number of such crossings; `stats`, when given, accumulates them per wall with the deepest one.
 template <int D>
 std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
-                              std::vector<std::uint64_t>* per_wall = nullptr) {
+                              CrossingStats* stats = nullptr) {
   std::size_t crossings = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t k = 0; k < walls.size(); ++k) {
@@ -86,7 +93,10 @@ std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>
       const double un = dot(p.vel[i] - w.velocity, w.normal);
       if (un < 0.0) p.vel[i] -= w.normal * (2.0 * un);
       ++crossings;
-      if (per_wall) ++(*per_wall)[k];
+      if (stats) {
+        ++stats->per_wall[k];
+        stats->max_depth = std::max(stats->max_depth, -d);
+      }
     }
   }
   return crossings;

@@ -21,6 +21,7 @@ template <int D> struct NeighborView {
   std::vector<Vec<D>> pos, vel;
   std::vector<double> rho, p, c, vol, mass;
   std::vector<std::uint32_t> fluid; ///< fluid index of the entry, or kGhost
+  std::vector<Vec<D>> grad_rho;     ///< density gradient, when the scheme needs it
   std::vector<Vec<D>> scratch;      ///< fluid then ghost positions, the input of the binning
 
   std::size_t size() const { return pos.size(); }

@@ -8,6 +8,7 @@
 //   using Accumulator = ...;                         // zero-initialisable per-particle sum
 //   void pair(Accumulator&, k, l, const Vec<D>& x_kl, double r2, double grad_factor) const;
 //   void finish(std::uint32_t k, std::uint32_t fluid_index, const Accumulator&);
+// (fluid_index is NeighborView::kGhost for a ghost owner, with Owners::all).
 // with grad_i W_kl = grad_factor * x_kl (scheme.md 1).
 #include <cstdint>
 
@@ -15,7 +16,11 @@
 
 namespace houle {
 
-template <int D, class Kernel, class Interaction>
+/// Which entries of the view own a sum: the fluid particles only (the rates), or every entry,
+/// ghosts included (quantities the ghosts must carry too, such as the density gradient).
+enum class Owners { fluid, all };
+
+template <int D, class Kernel, class Interaction, Owners owners = Owners::fluid>
 void for_each_fluid_pair(const NeighborView<D>& v, const Kernel& kernel, Interaction& interaction) {
   const CellGrid<D>& grid = v.grid;
   const std::size_t ncells = grid.num_cells();
@@ -28,7 +33,7 @@ void for_each_fluid_pair(const NeighborView<D>& v, const Kernel& kernel, Interac
     const int nr = grid.neighbour_ranges(grid.coords_of_cell(c), ranges);
     for (std::uint32_t k = own.begin; k < own.end; ++k) {
       const std::uint32_t fi = v.fluid[k];
-      if (fi == NeighborView<D>::kGhost) continue;
+      if (owners == Owners::fluid && fi == NeighborView<D>::kGhost) continue;
       const Vec<D> xk = v.pos[k];
       typename Interaction::Accumulator acc{};
       for (int r = 0; r < nr; ++r) {

@@ -17,9 +17,17 @@
 
 namespace houle {
 
+/// The density jump the Rusanov flux diffuses (scheme.md 2).
+enum class FluxJump {
+  plain,       ///< rho_j - rho_i (Ferrari et al. 2009, the paper's form)
+  hydrostatic, ///< rho_j - rho_i - (rho0/c0^2) g.(x_j - x_i)
+  linear,      ///< rho_j - rho_i - (<grad rho>_i + <grad rho>_j)/2 . (x_j - x_i): the jump between
+               ///< the two states linearly reconstructed at the pair's midpoint (MUSCL-type)
+};
+
 struct FluidRatesOptions {
   double eta_flux = 1.0;        ///< coefficient of the Rusanov flux; 0 switches it off
-  bool flux_hydrostatic = true; ///< subtract the hydrostatic density jump from the flux
+  FluxJump jump = FluxJump::hydrostatic;
   double compressibility = 0.0; ///< rho0 / c0^2
   double alpha_viscosity = 0.0; ///< Monaghan artificial viscosity coefficient
   double eps = 0.0;             ///< smoothing length, for the artificial viscosity
@@ -39,7 +47,7 @@ public:
              std::vector<Vec<D>>& dudt, std::vector<double>& drhodt,
              std::vector<std::uint32_t>& neighbours)
       : v_(v), g_(gravity), opt_(opt),
-        hydro_g_(gravity * (opt.flux_hydrostatic ? opt.compressibility : 0.0)), dudt_(dudt),
+        hydro_g_(gravity * (opt.jump == FluxJump::hydrostatic ? opt.compressibility : 0.0)), dudt_(dudt),
         drhodt_(drhodt), neighbours_(neighbours) {}
 
   void pair(Accumulator& a, std::uint32_t i, std::uint32_t j, const Vec<D>& xij, double r2,
@@ -51,8 +59,10 @@ public:
     const double uij_xij = dot(uij, xij);
     a.divergence += uij_xij * f * vj;
     if (opt_.eta_flux != 0.0) {
-      // jump = rho_j - rho_i - (rho0/c0^2) g . (x_j - x_i), and x_j - x_i = -x_ij.
-      const double jump = v_.rho[j] - v_.rho[i] + dot(hydro_g_, xij);
+      // jump = rho_j - rho_i - (rho0/c0^2) g . (x_j - x_i), and x_j - x_i = -x_ij
+      // (hydro_g_ is zero for the plain jump).
+      double jump = v_.rho[j] - v_.rho[i] + dot(hydro_g_, xij);
+      if (opt_.jump == FluxJump::linear) jump += 0.5 * dot(v_.grad_rho[i] + v_.grad_rho[j], xij);
       const double cij = std::max(v_.c[i], v_.c[j]);
       a.flux += cij * jump * std::sqrt(r2) * f * vj;
     }

@@ -121,7 +121,7 @@ template <int D> Solver<D> make_solver(const CaseConfig& c) {
   o.limits = {s.cfl, s.force_factor};
   if (s.dt_max) o.dt_max = *s.dt_max;
   o.eta_flux = c.scheme.density_diffusion == "none" ? 0.0 : c.scheme.eta_flux;
-  o.flux_hydrostatic = c.scheme.flux_hydrostatic;
+  o.flux_jump = c.scheme.flux_hydrostatic ? FluxJump::hydrostatic : FluxJump::plain;
   o.ghost_hydrostatic = c.scheme.ghost_hydrostatic;
   o.alpha_viscosity = c.scheme.artificial_viscosity;
   Vec<D> lo, hi;

@@ -192,7 +192,9 @@ private:
     nlohmann::ordered_json per_wall;
     for (std::size_t k = 0; k < solver_.walls().size(); ++k)
       per_wall[solver_.walls()[k].name] = solver_.wall_crossings_per_wall()[k];
-    j["wall_crossings"] = {{"total", s.wall_crossings}, {"per_wall", per_wall}};
+    j["wall_crossings"] = {{"total", s.wall_crossings},
+                           {"max_penetration", solver_.max_wall_penetration()},
+                           {"per_wall", per_wall}};
     j["threads"] = s.threads;
     j["version"] = kVersion;
     j["git_revision"] = kGitRevision;

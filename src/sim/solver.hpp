@@ -20,7 +20,7 @@
 #include "kernels/truncated_gaussian.hpp"
 #include "neighbors/neighbor_view.hpp"
 #include "neighbors/pair_loop.hpp"
-#include "physics/fluid_rates.hpp"
+#include "physics/evaluate_rates.hpp"
 #include "physics/tait_eos.hpp"
 
 namespace houle {
@@ -41,7 +41,7 @@ struct SolverOptions {
   TimeStepLimits limits;
   double dt_max = std::numeric_limits<double>::infinity();
   double eta_flux = 1.0;
-  bool flux_hydrostatic = true;
+  FluxJump flux_jump = FluxJump::hydrostatic;
   bool ghost_hydrostatic = true;
   double alpha_viscosity = 0.0;
 };
@@ -56,7 +56,7 @@ public:
     dudt_.resize(p_.size());
     drhodt_.resize(p_.size());
     neighbours_.resize(p_.size());
-    crossings_per_wall_.assign(walls_.size(), 0);
+    crossing_stats_.per_wall.assign(walls_.size(), 0);
   }
 
   // --- state -------------------------------------------------------------------------------
@@ -74,7 +74,11 @@ public:
   std::uint64_t rhs_evaluations() const { return rhs_evals_; }
   std::uint64_t wall_crossings() const { return crossings_; }
   /// Crossings counted per wall, in the order of walls().
-  const std::vector<std::uint64_t>& wall_crossings_per_wall() const { return crossings_per_wall_; }
+  const std::vector<std::uint64_t>& wall_crossings_per_wall() const {
+    return crossing_stats_.per_wall;
+  }
+  /// Deepest penetration behind a wall caught by the safeguard (m).
+  double max_wall_penetration() const { return crossing_stats_.max_depth; }
   std::size_t max_ghosts() const { return max_ghosts_; }
   const std::vector<Vec<D>>& acceleration() const { return dudt_; }
   const std::vector<double>& density_rate() const { return drhodt_; }
@@ -101,10 +105,9 @@ public:
   /// Evaluates the right-hand side (dudt, drhodt) of the current particles at time t.
   void compute_rates(double t) {
     build_view(t);
-    FluidRatesOptions fo{opt_.eta_flux, opt_.flux_hydrostatic, opt_.rho0 / (opt_.c0 * opt_.c0),
+    FluidRatesOptions fo{opt_.eta_flux, opt_.flux_jump, opt_.rho0 / (opt_.c0 * opt_.c0),
                          opt_.alpha_viscosity, opt_.eps};
-    FluidRates<D> rates(view_, g_, fo, dudt_, drhodt_, neighbours_);
-    for_each_fluid_pair(view_, kernel_, rates);
+    evaluate_fluid_rates(view_, kernel_, g_, fo, dudt_, drhodt_, neighbours_);
     std::uint64_t pairs = 0;
     for (std::uint32_t n : neighbours_) pairs += n;
     pairs_ += pairs;
@@ -157,7 +160,7 @@ public:
       // Wall positions at the end of this stage: t + dt for the first two RK3 stages' updates
       // (the third lands at t + dt as well).
       crossings_ +=
-          reflect_crossings(p_, wall_states(t_ + stage_end_offset(s) * dt), &crossings_per_wall_);
+          reflect_crossings(p_, wall_states(t_ + stage_end_offset(s) * dt), &crossing_stats_);
     }
     t_ += dt;
     dt_ = dt;
@@ -226,7 +229,7 @@ private:
   std::vector<Vec<D>> dudt_, pos0_, vel0_;
   std::vector<double> drhodt_, rho0_;
   std::vector<std::uint32_t> neighbours_;
-  std::vector<std::uint64_t> crossings_per_wall_;
+  CrossingStats crossing_stats_;
   AccelerationHook acceleration_hook_;
 
   double t_ = 0.0, dt_ = 0.0;
