@@ -212,7 +212,7 @@ TEST(CaseFile, SchemaDefaultsMatchStructDefaults) {
   const SchemeSpec scheme;
   EXPECT_EQ(parsed.scheme.density_diffusion, scheme.density_diffusion);
   EXPECT_EQ(parsed.scheme.eta_flux, scheme.eta_flux);
-  EXPECT_EQ(parsed.scheme.flux_hydrostatic, scheme.flux_hydrostatic);
+  EXPECT_EQ(parsed.scheme.flux_jump, scheme.flux_jump);
   EXPECT_EQ(parsed.scheme.ghost_hydrostatic, scheme.ghost_hydrostatic);
   EXPECT_EQ(parsed.scheme.artificial_viscosity, scheme.artificial_viscosity);
   EXPECT_EQ(parsed.output.dir, OutputSpec{}.dir);

@@ -7,14 +7,28 @@
 
 namespace houle {
 
-/// Prescribed motion of a wall. `type` selects the law; its keys are documented per type.
+/// Prescribed motion of a wall. `type` selects the law; its keys are documented per type
+/// (docs/case-file.md, docs/wave-flume.md). Every law is a displacement s(t) along `direction`.
 struct MotionSpec {
-  std::string type = "fixed"; ///< "fixed" | "sinusoidal"
+  std::string type = "fixed"; ///< "fixed" | "sinusoidal" | "piston_regular" | "piston_solitary"
+                              ///< | "piston_focused" | "time_series"
   // sinusoidal: x_w(t) = x_w(0) + direction * amplitude * ramp(t) * sin(2 pi t / period)
-  double amplitude = 0.0;     ///< m
+  // piston_regular: s(t) = (S/2) ramp(t) sin(2 pi t / period), S from Biesel for height = 2 a
+  double amplitude = 0.0;     ///< m (sinusoidal; piston_regular: the wave amplitude H/2)
   double period = 1.0;        ///< s
-  double ramp_periods = 0.0;  ///< number of periods of the smooth start-up ramp
+  double ramp_periods = 0.0;  ///< number of periods of the smooth start-up ramp (piston_regular:
+                              ///< the parser fills 3 when absent)
   std::vector<double> direction; ///< unit vector; defaults to the wall normal
+  // wave-makers (src/waves/piston_wavemaker.hpp)
+  std::optional<double> height; ///< wave height H (piston_regular), A (piston_solitary) (m)
+  std::vector<double> heights;  ///< solitary wave heights A_n (piston_focused) (m)
+  std::optional<double> depth;  ///< water depth h at the paddle (m); parser: water depth at wall
+  std::optional<double> focus_distance; ///< x_f from the paddle (piston_focused) (m)
+  std::optional<double> focus_time;     ///< t_f (piston_focused) (s)
+  double start_time = 0.0;              ///< delay of the solitary wave (piston_solitary) (s)
+  // time_series (src/waves/time_series_motion.hpp)
+  std::string file; ///< two columns time, displacement; the parser makes it absolute
+  std::vector<double> series_time, series_displacement; ///< the file's data, read by the parser
 };
 
 struct WallSpec {
@@ -65,9 +79,19 @@ struct SimulationSpec {
 struct SchemeSpec {
   std::string density_diffusion = "rusanov"; ///< "rusanov" | "none"
   double eta_flux = 1.0;             ///< coefficient of the Rusanov flux (scheme.md 2)
-  bool flux_hydrostatic = true;      ///< hydrostatic correction of the flux jump
+  std::string flux_jump = "hydrostatic"; ///< "hydrostatic" | "plain" | "linear" (scheme.md 2)
   bool ghost_hydrostatic = true;     ///< hydrostatic ghost density (scheme.md 3)
   double artificial_viscosity = 0.0; ///< Monaghan alpha; 0 = off
+};
+
+/// A wave-absorbing damping zone (src/waves/damping_zone.hpp) from `start` to `start + length`
+/// along the horizontal axis `axis`.
+struct DampingSpec {
+  double start = 0.0;              ///< m
+  double length = 0.0;             ///< m
+  int axis = 0;                    ///< 0 = x (the flume axis); 1 = y in 3D
+  std::optional<double> relaxation; ///< beta at the end (1/s); parser: sqrt(|g| / H)
+  int line = 0;
 };
 
 struct DomainSpec {
@@ -94,6 +118,7 @@ struct CaseConfig {
   std::vector<WallSpec> walls;
   std::vector<ProbeSpec> probes;
   std::vector<GaugeSpec> gauges;
+  std::vector<DampingSpec> dampings;
 };
 
 } // namespace houle

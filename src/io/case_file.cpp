@@ -14,6 +14,8 @@
 #include <system_error>
 
 #include "io/case_schema.hpp"
+#include "waves/piston_wavemaker.hpp"
+#include "waves/time_series_motion.hpp"
 
 namespace houle {
 
@@ -575,6 +577,9 @@ private:
   void check_box(const Place& p, FluidSpec& f);
   void check_polygon(const Place& p, FluidSpec& f);
   void fill_and_check_walls();
+  void fill_and_check_motion(std::size_t i);
+  [[nodiscard]] std::optional<double> depth_at(const std::vector<double>& point) const;
+  void fill_and_check_dampings();
   void fill_names();
   void check_domain();
   void fill_output();
@@ -878,6 +883,28 @@ KeyValue CaseReader::read_value(const toml::node& node, const KeySpec& key, cons
     return read_vector(node, key, p, static_cast<std::size_t>(dim_));
   case KeyKind::Horizontal:
     return read_vector(node, key, p, static_cast<std::size_t>(dim_ - 1));
+  case KeyKind::Numbers: {
+    const auto* array = node.as_array();
+    if (array == nullptr || array->empty()) {
+      wrong_type("a non-empty array of numbers");
+    }
+    std::vector<double> out;
+    for (const auto& item : *array) {
+      if (!item.is_number()) {
+        fail(&node, fmt::format("{} = {}: {} is not a number ({})", label(p, key.key),
+                                format_node(node), format_node(item), key.description));
+      }
+      const double v = item.value<double>().value();
+      if (!std::isfinite(v) || !key.range.contains(v)) {
+        fail(&node, fmt::format("{} = {}: every entry must be {} ({}); {} is not",
+                                label(p, key.key), format_node(node),
+                                key.range.unbounded() ? "finite" : key.range.describe(),
+                                key.range.why, format_node(item)));
+      }
+      out.push_back(v);
+    }
+    return out;
+  }
   case KeyKind::Points2: {
     const auto* array = node.as_array();
     if (array == nullptr) {
@@ -967,6 +994,12 @@ void CaseReader::read_sections() {
     auto& pr = config_.probes[static_cast<std::size_t>(i)];
     read_section({"probe", i}, &pr);
     pr.line = table_line(table_of({"probe", i}));
+  }
+  config_.dampings.resize(static_cast<std::size_t>(entries("damping")));
+  for (int i = 0; i < entries("damping"); ++i) {
+    auto& d = config_.dampings[static_cast<std::size_t>(i)];
+    read_section({"damping", i}, &d);
+    d.line = table_line(table_of({"damping", i}));
   }
   config_.gauges.resize(static_cast<std::size_t>(entries("gauge")));
   for (int i = 0; i < entries("gauge"); ++i) {
@@ -1089,6 +1122,198 @@ void CaseReader::fill_and_check_walls() {
     }
     for (auto& c : w.motion.direction) {
       c /= d;
+    }
+  }
+}
+
+/// Still-water depth at a wall: from the lowest bottom to the highest top of the blocks whose
+/// horizontal extent reaches the wall's point (within dx).
+std::optional<double> CaseReader::depth_at(const std::vector<double>& point) const {
+  const double dx = config_.simulation.dx;
+  std::optional<double> bottom, top;
+  for (const auto& f : config_.fluids) {
+    std::vector<double> lo = f.min, hi = f.max;
+    if (f.type == "polygon") {
+      const Polygon poly{f.vertices};
+      lo = poly.lo();
+      hi = poly.hi();
+    }
+    bool reaches = true;
+    for (std::size_t a = 0; a + 1 < point.size(); ++a) {
+      reaches = reaches && point[a] >= lo[a] - dx && point[a] <= hi[a] + dx;
+    }
+    if (!reaches) {
+      continue;
+    }
+    const auto [b, t] = vertical_extent(f);
+    bottom = bottom ? std::min(*bottom, b) : b;
+    top = top ? std::max(*top, t) : t;
+  }
+  if (!bottom) {
+    return std::nullopt;
+  }
+  return *top - *bottom;
+}
+
+/// The keys of each motion law, their defaults, and the law's own consistency (the wave-maker is
+/// built once here so that an impossible one is reported with the case's file and line).
+void CaseReader::fill_and_check_motion(std::size_t i) {
+  auto& w = config_.walls[i];
+  auto& m = w.motion;
+  const Place p{"wall.motion", static_cast<int>(i)};
+  const std::string& type = m.type;
+  const auto given = [&](const char* key) { return node_of(p, key) != nullptr; };
+  // The keys each law takes (besides type and direction). Optional keys are checked by presence;
+  // keys with a literal default (always written to used-parameters.toml) by value.
+  static const std::map<std::string, std::vector<std::string>> takes = {
+      {"fixed", {}},
+      {"sinusoidal", {"amplitude", "period", "ramp_periods"}},
+      {"piston_regular", {"height", "amplitude", "period", "depth", "ramp_periods"}},
+      {"piston_solitary", {"height", "depth", "start_time"}},
+      {"piston_focused", {"heights", "depth", "focus_distance", "focus_time"}},
+      {"time_series", {"file"}},
+  };
+  const auto& own = takes.at(type);
+  const auto uses = [&](std::string_view key) {
+    return std::find(own.begin(), own.end(), key) != own.end();
+  };
+  const std::string own_list =
+      own.empty() ? std::string("no other key than direction") : "the keys " + join(own, ", ");
+  const auto not_used = [&](const char* key) {
+    fail_key(p, key,
+             fmt::format("not a key of type {}, which takes {}", quote(type), own_list));
+  };
+  for (const char* key : {"height", "heights", "depth", "focus_distance", "focus_time"}) {
+    if (given(key) && !uses(key)) {
+      not_used(key);
+    }
+  }
+  if (!m.file.empty() && !uses("file")) {
+    not_used("file"); // by value: used-parameters.toml writes file = "" for every motion
+  }
+  if (type != "sinusoidal" && type != "piston_regular") {
+    if (m.amplitude != 0.0) {
+      not_used("amplitude");
+    }
+    if (m.ramp_periods != 0.0) {
+      not_used("ramp_periods");
+    }
+  }
+  if (type != "piston_solitary" && m.start_time != 0.0) {
+    not_used("start_time");
+  }
+  const auto missing = [&](const char* key, const std::string& what) {
+    fail_key(p, key, fmt::format("missing: type {} needs {}", quote(type), what));
+  };
+  const double g = norm(config_.simulation.gravity);
+  const bool piston = type.rfind("piston_", 0) == 0;
+  if (piston) {
+    if (g == 0.0) {
+      fail_key(p, "type",
+               "a wave-maker needs gravity: the stroke and the trajectory follow from the "
+               "dispersion of gravity waves");
+    }
+    if (!m.depth) {
+      m.depth = depth_at(w.point);
+      if (!m.depth) {
+        missing("depth",
+                fmt::format("the water depth at the paddle (m), and no [[fluid]] block reaches "
+                            "the wall point {} to take it from",
+                            format_vector(w.point)));
+      }
+    }
+  }
+  const auto build = [&](const char* key, auto&& make) {
+    try {
+      make();
+    } catch (const std::invalid_argument& e) {
+      fail_key(p, key, e.what());
+    } catch (const std::domain_error& e) {
+      fail_key(p, key, e.what());
+    }
+  };
+  if (type == "piston_regular") {
+    if (!given("ramp_periods")) {
+      m.ramp_periods = 3.0;
+    }
+    if (m.height && given("amplitude") && std::abs(*m.height - 2.0 * m.amplitude) >
+                                              1e-12 * std::abs(*m.height)) {
+      fail_key(p, "amplitude",
+               fmt::format("conflicts with height = {} m: give the wave height H or the "
+                           "amplitude a = H/2, not both",
+                           format_float(*m.height)));
+    }
+    if (!m.height) {
+      if (!given("amplitude")) {
+        missing("height", "the wave height H (m), or amplitude = H/2");
+      }
+      if (!(m.amplitude > 0.0)) {
+        fail_key(p, "amplitude", "must be > 0 (the wave amplitude H/2 of piston_regular)");
+      }
+      m.height = 2.0 * m.amplitude;
+    }
+    m.amplitude = 0.5 * *m.height;
+    build("height", [&] {
+      waves::PistonRegularMotion(*m.height, m.period, *m.depth, m.ramp_periods, g);
+    });
+  } else if (type == "piston_solitary") {
+    if (!m.height) {
+      missing("height", "the solitary wave height A above still water (m)");
+    }
+    if (*m.height >= 0.78 * *m.depth) {
+      fail_key(p, "height",
+               fmt::format("A/h = {:.3g} with depth = {} m: a solitary wave breaks beyond "
+                           "A/h ~ 0.78",
+                           *m.height / *m.depth, format_float(*m.depth)));
+    }
+    build("height", [&] { waves::PistonSolitaryMotion(*m.height, *m.depth, m.start_time, g); });
+  } else if (type == "piston_focused") {
+    if (m.heights.empty()) {
+      missing("heights", "the solitary wave heights A_n (m), e.g. heights = [0.02, 0.03]");
+    }
+    if (!m.focus_distance) {
+      missing("focus_distance", "the distance x_f from the paddle where the crests meet (m)");
+    }
+    if (!m.focus_time) {
+      missing("focus_time", "the time t_f at which the crests meet (s)");
+    }
+    build("focus_time", [&] {
+      waves::PistonFocusedMotion(m.heights, *m.depth, *m.focus_distance, *m.focus_time, g);
+    });
+  } else if (type == "time_series") {
+    if (!given("file") && m.file.empty()) {
+      missing("file", "the two-column file 'time, displacement' (s, m)");
+    }
+    if (m.file.empty()) {
+      fail_key(p, "file", "must name a file");
+    }
+    const std::filesystem::path full =
+        std::filesystem::absolute(std::filesystem::path(source_).parent_path() / m.file)
+            .lexically_normal();
+    try {
+      const waves::TimeSeries series = waves::read_time_series(full, full.string());
+      waves::TimeSeriesMotion check(series);
+      m.series_time = series.time;
+      m.series_displacement = series.value;
+    } catch (const waves::TimeSeriesError& e) {
+      fail_key(p, "file", fmt::format("{} (path relative to the case file's folder)", e.what()));
+    }
+    m.file = full.string();
+  }
+}
+
+void CaseReader::fill_and_check_dampings() {
+  const VelocityScales v = velocity_scales(config_);
+  for (std::size_t i = 0; i < config_.dampings.size(); ++i) {
+    auto& d = config_.dampings[i];
+    const Place p{"damping", static_cast<int>(i)};
+    if (d.axis > dim_ - 2) {
+      fail_key(p, "axis",
+               fmt::format("must be 0 in 2D (the zone runs along the horizontal axis x; axis 1 "
+                           "is vertical here)"));
+    }
+    if (!d.relaxation) {
+      d.relaxation = v.height > 0.0 ? std::sqrt(norm(config_.simulation.gravity) / v.height) : 0.0;
     }
   }
 }
@@ -1267,6 +1492,10 @@ CaseConfig CaseReader::read(std::string_view text) {
     fill_and_check_fluid(i);
   }
   fill_and_check_walls();
+  for (std::size_t i = 0; i < config_.walls.size(); ++i) {
+    fill_and_check_motion(i);
+  }
+  fill_and_check_dampings();
   fill_names();
   check_domain();
   fill_output();
@@ -1304,13 +1533,17 @@ ConstKeyTarget const_target(const CaseConfig& c, std::string_view section, std::
   if (section == "probe") {
     return &c.probes[i];
   }
+  if (section == "damping") {
+    return &c.dampings[i];
+  }
   return &c.gauges[i];
 }
 
 void write_keys(std::string& out, const CaseConfig& c, std::string_view section, std::size_t i) {
   for (const auto* key : section_keys(section)) {
     const std::string value = format_value(key->get(const_target(c, section, i)));
-    const bool absent = value.empty() || value == "[]";
+    const bool absent = value.empty() || value == "[]" ||
+                        (value == "\"\"" && key->presence == Presence::Computed);
     const std::string units = key->units.empty() ? "" : fmt::format(" ({})", key->units);
     if (absent) {
       out += fmt::format("# {}: {}{}\n", key->key, key->default_text, units);
@@ -1441,6 +1674,8 @@ std::string to_toml(const CaseConfig& c) {
       count = c.walls.size();
     } else if (section.name == "probe") {
       count = c.probes.size();
+    } else if (section.name == "damping") {
+      count = c.dampings.size();
     } else if (section.name == "gauge") {
       count = c.gauges.size();
     }

@@ -106,14 +106,28 @@ std::vector<SectionSpec> make_sections() {
        "is on the side the normal points to; for the lattice to fit, a block facing a wall "
        "should start at the wall so that its first particles are `dx/2` from it."},
       {"wall.motion", false, false,
-       "Optional sub-table `[wall.motion]` of a `[[wall]]`: its prescribed motion, "
-       "`x_w(t) = x_w(0) + direction * amplitude * ramp(t) * sin(2 pi t / period)` for "
-       "`sinusoidal`."},
+       "Optional sub-table `[wall.motion]` of a `[[wall]]`: its prescribed motion, a "
+       "displacement `s(t)` along `direction`, `x_w(t) = x_w(0) + direction * s(t)`. "
+       "`sinusoidal`: `s = amplitude * ramp(t) * sin(2 pi t / period)`. The wave-makers "
+       "(docs/wave-flume.md) start at `s(0) = 0`: `piston_regular` (keys `height` or `amplitude`, "
+       "`period`, `depth`, `ramp_periods`): `s = (S/2) ramp(t) sin(2 pi t / period)` with Biesel's "
+       "stroke `S`; `piston_solitary` (`height`, `depth`, `start_time`): Goring's trajectory; "
+       "`piston_focused` (`heights`, `depth`, `focus_distance`, `focus_time`): solitary waves "
+       "focused at one place and time; `time_series` (`file`): a two-column `time, displacement` "
+       "file interpolated by a cubic Hermite spline. A key that the chosen type does not use is "
+       "an error."},
       {"probe", true, false,
        "A pressure probe: the pressure interpolated at a point, written to probes.csv."},
       {"gauge", true, false,
        "A free-surface elevation gauge: the height of the water column above a horizontal "
        "position, written to gauges.csv."},
+      {"damping", true, false,
+       "A wave-absorbing damping zone from `start` to `start + length` along the horizontal axis "
+       "`axis` (docs/wave-flume.md): with `s` the progress into the zone (0 at its start, 1 at "
+       "its end and beyond) and `q = s^2 (3 - 2 s)`, a particle's acceleration `a` becomes "
+       "`(1 - q) a + q min(u.a, 0) u / |u|^2 - relaxation q u`: accelerations are cancelled "
+       "progressively, decelerations along the velocity kept, and the velocity relaxed towards "
+       "rest, so the zone only removes kinetic energy."},
   };
 }
 
@@ -222,12 +236,18 @@ std::vector<KeySpec> make_keys() {
            .default_text = "1.0",
            .description = "coefficient of the Rusanov flux",
            .range = non_negative("a negative diffusion coefficient is anti-diffusion")}),
-      bind<&SchemeSpec::flux_hydrostatic>(
+      bind<&SchemeSpec::flux_jump>(
           {.section = "scheme",
-           .key = "flux_hydrostatic",
-           .kind = KeyKind::Bool,
-           .default_text = "true",
-           .description = "subtract the hydrostatic density difference from the flux jump"}),
+           .key = "flux_jump",
+           .kind = KeyKind::Choice,
+           .default_text = "\"hydrostatic\"",
+           .description = "density jump the Rusanov flux diffuses: rho_j - rho_i less the "
+                          "hydrostatic difference (rho0/c0^2) g.(x_j - x_i) (\"hydrostatic\"), "
+                          "the plain jump of the paper (\"plain\"), or the jump between the "
+                          "states linearly reconstructed at the pair midpoint with the "
+                          "renormalised density gradient (\"linear\"; zero for any linear "
+                          "density field, at the free surface too)",
+           .choices = {"hydrostatic", "plain", "linear"}}),
       bind<&SchemeSpec::ghost_hydrostatic>(
           {.section = "scheme",
            .key = "ghost_hydrostatic",
@@ -374,23 +394,31 @@ std::vector<KeySpec> make_keys() {
                                .kind = KeyKind::Choice,
                                .default_text = "\"fixed\"",
                                .description = "motion law",
-                               .choices = {"fixed", "sinusoidal"}}),
+                               .choices = {"fixed", "sinusoidal", "piston_regular",
+                                           "piston_solitary", "piston_focused", "time_series"}}),
       bind<&MotionSpec::amplitude>({.section = "wall.motion",
                                     .key = "amplitude",
                                     .default_text = "0.0",
                                     .units = "m",
-                                    .description = "amplitude of the displacement"}),
+                                    .description = "amplitude of the displacement "
+                                                   "(sinusoidal); wave amplitude H/2 "
+                                                   "(piston_regular, instead of height)"}),
       bind<&MotionSpec::period>({.section = "wall.motion",
                                  .key = "period",
                                  .default_text = "1.0",
                                  .units = "s",
-                                 .description = "period of the motion",
+                                 .description = "period of the motion (sinusoidal) or of the "
+                                                "waves (piston_regular)",
                                  .range = positive("a period must be positive")}),
       bind<&MotionSpec::ramp_periods>(
           {.section = "wall.motion",
            .key = "ramp_periods",
-           .default_text = "0.0",
-           .description = "duration of the smooth start-up ramp, in periods; 0 = no ramp",
+           .presence = Presence::Computed,
+           .default_text = "0 (sinusoidal), 3 (piston_regular)",
+           .description = "duration of the smooth start-up ramp, in periods; 0 = no ramp. "
+                          "sinusoidal: (1 - cos(pi t / t_ramp)) / 2; piston_regular: "
+                          "tau^3 (10 - 15 tau + 6 tau^2), tau = t / t_ramp (continuous "
+                          "acceleration)",
            .range = non_negative("a ramp cannot last a negative time")}),
       bind<&MotionSpec::direction>(
           {.section = "wall.motion",
@@ -399,6 +427,69 @@ std::vector<KeySpec> make_keys() {
            .presence = Presence::Computed,
            .default_text = "the wall normal",
            .description = "direction of the displacement; normalised by the parser"}),
+      bind<&MotionSpec::height>(
+          {.section = "wall.motion",
+           .key = "height",
+           .presence = Presence::Computed,
+           .default_text = "2 amplitude (piston_regular); required for piston_solitary",
+           .units = "m",
+           .description = "wave height H, crest to trough (piston_regular), or the solitary "
+                          "wave height A above still water (piston_solitary)",
+           .range = positive("a wave height must be positive")}),
+      bind<&MotionSpec::heights>(
+          {.section = "wall.motion",
+           .key = "heights",
+           .kind = KeyKind::Numbers,
+           .presence = Presence::Computed,
+           .default_text = "required for piston_focused",
+           .units = "m",
+           .description = "heights A_n of the solitary waves focused together (piston_focused); "
+                          "send them in increasing order so that they catch up",
+           .range = positive("a wave height must be positive")}),
+      bind<&MotionSpec::depth>(
+          {.section = "wall.motion",
+           .key = "depth",
+           .presence = Presence::Computed,
+           .default_text = "the water depth at the wall (piston types)",
+           .units = "m",
+           .description = "still-water depth h at the paddle, from the fluid blocks that reach "
+                          "the wall when not given",
+           .range = positive("a water depth must be positive")}),
+      bind<&MotionSpec::focus_distance>(
+          {.section = "wall.motion",
+           .key = "focus_distance",
+           .presence = Presence::Computed,
+           .default_text = "required for piston_focused",
+           .units = "m",
+           .description = "distance x_f from the paddle's rest position where the crests meet",
+           .range = non_negative("the focus is in front of the paddle")}),
+      bind<&MotionSpec::focus_time>(
+          {.section = "wall.motion",
+           .key = "focus_time",
+           .presence = Presence::Computed,
+           .default_text = "required for piston_focused",
+           .units = "s",
+           .description = "time t_f at which the crests meet; wave n leaves the paddle at "
+                          "t_f - x_f / c_n, which must leave it time to start after t = 0",
+           .range = positive("the waves meet after the start")}),
+      bind<&MotionSpec::start_time>(
+          {.section = "wall.motion",
+           .key = "start_time",
+           .default_text = "0.0",
+           .units = "s",
+           .description = "delay of Goring's trajectory (piston_solitary); the crest passes the "
+                          "paddle's rest position at start_time + T/2",
+           .range = non_negative("the paddle cannot start before the run")}),
+      bind<&MotionSpec::file>(
+          {.section = "wall.motion",
+           .key = "file",
+           .kind = KeyKind::String,
+           .presence = Presence::Computed,
+           .default_text = "required for time_series",
+           .description = "two-column file `time, displacement` (s, m; commas or blanks, '#' "
+                          "comments, an optional header line), relative to the case file's "
+                          "folder; times strictly increasing, at least 2 rows; held at the last "
+                          "value after its end"}),
       // [[probe]]
       bind<&ProbeSpec::name>({.section = "probe",
                               .key = "name",
@@ -430,6 +521,36 @@ std::vector<KeySpec> make_keys() {
            .default_text = "required",
            .units = "m",
            .description = "horizontal coordinates: [x] (or just x) in 2D, [x, y] in 3D"}),
+      // [[damping]]
+      bind<&DampingSpec::start>({.section = "damping",
+                                 .key = "start",
+                                 .presence = Presence::Required,
+                                 .default_text = "required",
+                                 .units = "m",
+                                 .description = "coordinate along `axis` where the zone begins"}),
+      bind<&DampingSpec::length>({.section = "damping",
+                                  .key = "length",
+                                  .presence = Presence::Required,
+                                  .default_text = "required",
+                                  .units = "m",
+                                  .description = "extent of the zone along +axis; about one "
+                                                 "wavelength absorbs regular waves",
+                                  .range = positive("the zone must have some length")}),
+      bind<&DampingSpec::axis>(
+          {.section = "damping",
+           .key = "axis",
+           .kind = KeyKind::Int,
+           .default_text = "0",
+           .description = "horizontal axis of the zone: 0 = x (the flume axis), 1 = y (3D only)",
+           .range = {.lo = 0, .hi = 1, .why = "the zone runs along a horizontal axis"}}),
+      bind<&DampingSpec::relaxation>(
+          {.section = "damping",
+           .key = "relaxation",
+           .presence = Presence::Computed,
+           .default_text = "sqrt(abs(g) / H), H the water depth",
+           .units = "1/s",
+           .description = "rate of the velocity relaxation at the end of the zone",
+           .range = non_negative("a negative rate would accelerate the flow")}),
   };
 }
 
@@ -529,6 +650,8 @@ std::string describe_kind(const KeySpec& key) {
     return "horizontal vector";
   case KeyKind::Points2:
     return "array of [x, z]";
+  case KeyKind::Numbers:
+    return "array of numbers";
   }
   return "?";
 }

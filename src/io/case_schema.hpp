@@ -26,6 +26,7 @@ enum class KeyKind {
   Vector,     ///< `dimension` numbers
   Horizontal, ///< `dimension - 1` numbers (a position along the horizontal axes)
   Points2,    ///< an array of [x, z] pairs
+  Numbers,    ///< a non-empty array of numbers, each in `range`
 };
 
 /// Whether a key must be given, and what happens when it is not.
@@ -43,10 +44,11 @@ using KeyValue =
 /// The struct a section's keys are stored into; the variant makes a schema entry pointing at the
 /// wrong struct fail loudly (bad_variant_access) instead of corrupting memory.
 using KeyTarget = std::variant<SimulationSpec*, SchemeSpec*, DomainSpec*, OutputSpec*, FluidSpec*,
-                               WallSpec*, MotionSpec*, ProbeSpec*, GaugeSpec*>;
+                               WallSpec*, MotionSpec*, ProbeSpec*, GaugeSpec*, DampingSpec*>;
 using ConstKeyTarget = std::variant<const SimulationSpec*, const SchemeSpec*, const DomainSpec*,
                                     const OutputSpec*, const FluidSpec*, const WallSpec*,
-                                    const MotionSpec*, const ProbeSpec*, const GaugeSpec*>;
+                                    const MotionSpec*, const ProbeSpec*, const GaugeSpec*,
+                                    const DampingSpec*>;
 
 /// A numeric range a Float or Int key must lie in, with the reason shown when it does not.
 struct KeyRange {

@@ -5,6 +5,9 @@
 #include <stdexcept>
 
 #include "core/fluid_lattice.hpp"
+#include "waves/damping_zone.hpp"
+#include "waves/piston_wavemaker.hpp"
+#include "waves/time_series_motion.hpp"
 
 namespace houle {
 
@@ -31,10 +34,33 @@ double sound_speed(const CaseConfig& c) {
   return c.simulation.c0_factor * std::sqrt(gravity_magnitude(c) * water_depth(c));
 }
 
-std::shared_ptr<const WallMotion> make_motion(const MotionSpec& m) {
+std::shared_ptr<const WallMotion> make_motion(const MotionSpec& m, double g) {
   if (m.type == "fixed") return nullptr;
   if (m.type == "sinusoidal")
     return std::make_shared<SinusoidalMotion>(m.amplitude, m.period, m.ramp_periods);
+  // The wave-makers: the parser has filled depth (and height from amplitude) and checked them.
+  const auto need = [&](const std::optional<double>& v, const char* key) {
+    if (!v) throw std::invalid_argument("wall motion '" + m.type + "': " + key + " is not set");
+    return *v;
+  };
+  if (m.type == "piston_regular") {
+    const double height = m.height ? *m.height : 2.0 * m.amplitude;
+    return std::make_shared<waves::PistonRegularMotion>(height, m.period, need(m.depth, "depth"),
+                                                        m.ramp_periods, g);
+  }
+  if (m.type == "piston_solitary")
+    return std::make_shared<waves::PistonSolitaryMotion>(need(m.height, "height"),
+                                                         need(m.depth, "depth"), m.start_time, g);
+  if (m.type == "piston_focused")
+    return std::make_shared<waves::PistonFocusedMotion>(
+        m.heights, need(m.depth, "depth"), need(m.focus_distance, "focus_distance"),
+        need(m.focus_time, "focus_time"), g);
+  if (m.type == "time_series") {
+    if (!m.series_time.empty())
+      return std::make_shared<waves::TimeSeriesMotion>(
+          waves::TimeSeries{m.series_time, m.series_displacement});
+    return std::make_shared<waves::TimeSeriesMotion>(waves::read_time_series(m.file));
+  }
   throw std::invalid_argument("unknown wall motion type '" + m.type + "'");
 }
 
@@ -71,7 +97,7 @@ template <int D> std::vector<Wall<D>> make_walls(const CaseConfig& c) {
     wall.normal *= 1.0 / norm(wall.normal);
     wall.direction = w.motion.direction.empty() ? wall.normal : to_vec<D>(w.motion.direction);
     wall.direction *= 1.0 / norm(wall.direction);
-    wall.motion = make_motion(w.motion);
+    wall.motion = make_motion(w.motion, gravity_magnitude(c));
     walls.push_back(std::move(wall));
   }
   return walls;
@@ -110,6 +136,30 @@ template <int D> void domain_box(const CaseConfig& c, Vec<D>& lo, Vec<D>& hi) {
   }
 }
 
+std::vector<waves::DampingZone> make_damping_zones(const CaseConfig& c) {
+  std::vector<waves::DampingZone> zones;
+  const double H = water_depth(c);
+  for (const DampingSpec& d : c.dampings) {
+    waves::DampingZone z;
+    z.axis = d.axis;
+    z.start = d.start;
+    z.length = d.length;
+    z.relaxation = d.relaxation ? *d.relaxation
+                                : (H > 0.0 ? std::sqrt(gravity_magnitude(c) / H) : 0.0);
+    zones.push_back(z);
+  }
+  return zones;
+}
+
+template <int D> void install_damping(Solver<D>& solver, const CaseConfig& c) {
+  std::vector<waves::DampingZone> zones = make_damping_zones(c);
+  if (zones.empty()) return;
+  solver.set_acceleration_hook(
+      [zones = std::move(zones)](double, const ParticleSet<D>& p, std::vector<Vec<D>>& dudt) {
+        waves::apply_damping<D>(zones, p, dudt);
+      });
+}
+
 template <int D> Solver<D> make_solver(const CaseConfig& c) {
   const SimulationSpec& s = c.simulation;
   SolverOptions o;
@@ -121,12 +171,17 @@ template <int D> Solver<D> make_solver(const CaseConfig& c) {
   o.limits = {s.cfl, s.force_factor};
   if (s.dt_max) o.dt_max = *s.dt_max;
   o.eta_flux = c.scheme.density_diffusion == "none" ? 0.0 : c.scheme.eta_flux;
-  o.flux_jump = c.scheme.flux_hydrostatic ? FluxJump::hydrostatic : FluxJump::plain;
+  o.flux_jump = c.scheme.flux_jump == "linear"  ? FluxJump::linear
+                : c.scheme.flux_jump == "plain" ? FluxJump::plain
+                                                : FluxJump::hydrostatic;
+
   o.ghost_hydrostatic = c.scheme.ghost_hydrostatic;
   o.alpha_viscosity = c.scheme.artificial_viscosity;
   Vec<D> lo, hi;
   domain_box<D>(c, lo, hi);
-  return Solver<D>(make_particles<D>(c), make_walls<D>(c), to_vec<D>(s.gravity), o, lo, hi);
+  Solver<D> solver(make_particles<D>(c), make_walls<D>(c), to_vec<D>(s.gravity), o, lo, hi);
+  install_damping<D>(solver, c);
+  return solver;
 }
 
 template ParticleSet<2> make_particles<2>(const CaseConfig&);
@@ -135,6 +190,8 @@ template std::vector<Wall<2>> make_walls<2>(const CaseConfig&);
 template std::vector<Wall<3>> make_walls<3>(const CaseConfig&);
 template void domain_box<2>(const CaseConfig&, Vec<2>&, Vec<2>&);
 template void domain_box<3>(const CaseConfig&, Vec<3>&, Vec<3>&);
+template void install_damping<2>(Solver<2>&, const CaseConfig&);
+template void install_damping<3>(Solver<3>&, const CaseConfig&);
 template Solver<2> make_solver<2>(const CaseConfig&);
 template Solver<3> make_solver<3>(const CaseConfig&);
 

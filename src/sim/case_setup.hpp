@@ -7,6 +7,7 @@
 
 #include "io/case_config.hpp"
 #include "sim/solver.hpp"
+#include "waves/damping_zone.hpp"
 
 namespace houle {
 
@@ -23,8 +24,14 @@ template <int D> Vec<D> to_vec(const std::vector<double>& v) {
   return r;
 }
 
-/// The wall motion law of a spec, or null for a fixed wall.
-std::shared_ptr<const WallMotion> make_motion(const MotionSpec& m);
+/// The wall motion law of a spec, or null for a fixed wall; g = |gravity| for the wave-makers.
+std::shared_ptr<const WallMotion> make_motion(const MotionSpec& m, double g = 9.81);
+
+/// The damping zones of the case ([[damping]], src/waves/damping_zone.hpp).
+std::vector<waves::DampingZone> make_damping_zones(const CaseConfig& c);
+/// Installs the case's damping zones as the solver's acceleration hook (none: nothing changes).
+/// make_solver calls it.
+template <int D> void install_damping(Solver<D>& solver, const CaseConfig& c);
 
 template <int D> ParticleSet<D> make_particles(const CaseConfig& c);
 template <int D> std::vector<Wall<D>> make_walls(const CaseConfig& c);

@@ -1,0 +1,99 @@
+// The shipped numerical wave flume (cases/wave_flume_2d.toml) at a coarse resolution for two
+// periods: the piston makes waves, and the first gauge (L/8 from the paddle) records them at the
+// paddle's period with about the target amplitude. The validation proper (wavelength, decay,
+// reflection) is `houle validate wave-flume`, not a unit test.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "shipped_case.hpp"
+#include "sim/runner.hpp"
+#include "waves/wave_analysis.hpp"
+
+namespace houle {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::vector<double> column(const std::string& name) const {
+    std::size_t j = 0;
+    while (j < header.size() && header[j] != name) ++j;
+    std::vector<double> out;
+    for (const auto& r : rows) out.push_back(r.at(j));
+    return out;
+  }
+};
+
+Csv read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  Csv c;
+  std::string line;
+  std::getline(in, line);
+  std::istringstream h(line);
+  for (std::string f; std::getline(h, f, ',');) c.header.push_back(f);
+  while (std::getline(in, line)) {
+    std::istringstream r(line);
+    std::vector<double> row;
+    for (std::string f; std::getline(r, f, ',');) row.push_back(std::stod(f));
+    c.rows.push_back(row);
+  }
+  return c;
+}
+
+TEST(WaveFlume, FirstGaugeSeesWavesOfThePaddlePeriod) {
+  const double T = 1.0 / 1.5, a = 0.02, h = 0.305;
+  const fs::path out = fs::temp_directory_path() / "houle_wave_flume_test";
+  fs::remove_all(out);
+  // dx = 0.025 m (12 layers), a one-period ramp, two periods in all, and the flume shortened to
+  // 1 m (end wall at 1.0 m, damping from 0.6875 m = L) since the waves travel less than 0.7 m in
+  // two periods: 480 particles, 2400 steps, 5 to 40 s on 2 shared threads.
+  const CaseConfig c = test::shipped_case(
+      "wave_flume_2d.toml",
+      {"simulation.dx=0.025", "simulation.t_end=" + std::to_string(2 * T),
+       "wall.1.motion.ramp_periods=1", "fluid.0.max=[1.0, 0.305]", "wall.2.point=[1.0, 0.0]",
+       "damping.0.start=0.6875", "damping.0.length=0.3125", "output.interval=1.0",
+       "output.dir=\"" + out.string() + "\""});
+  ASSERT_EQ(c.walls[1].motion.type, "piston_regular");
+  ASSERT_EQ(c.dampings.size(), 1U);
+  RunOptions o;
+  o.out_dir = out;
+  const RunSummary s = run_case(c, o);
+  EXPECT_NEAR(s.simulated_time, 2 * T, 1e-6);
+
+  const Csv g = read_csv(out / "gauges.csv");
+  ASSERT_EQ(g.header.size(), 31U);
+  const auto t = g.column("time");
+  const auto e1 = g.column("g01");
+  // The steady period after the ramp: [T, 2T].
+  const waves::HarmonicFit f = waves::harmonic_fit(t, e1, 2 * std::numbers::pi / T, T, 2 * T + 1e-9);
+  EXPECT_GT(f.amplitude, 0.0);
+  EXPECT_GT(f.amplitude, 0.5 * a) << "amplitude " << f.amplitude;
+  EXPECT_LT(f.amplitude, 1.5 * a) << "amplitude " << f.amplitude;
+  // The paddle's harmonic carries the signal: the residual is small against the amplitude.
+  EXPECT_LT(f.rms_residual, 0.4 * f.amplitude) << "residual " << f.rms_residual;
+  // Mean level near the still-water depth (the gauge reads the surface height above the bottom).
+  EXPECT_NEAR(f.mean, h, 0.02);
+  // At the far end of the zone (g11, 0.95 m from the paddle) the wave has not arrived yet.
+  const auto e11 = g.column("g11");
+  double spread = 0.0;
+  for (double v : e11) spread = std::max(spread, std::abs(v - e11.front()));
+  EXPECT_LT(spread, 0.25 * a);
+  std::printf("g01: amplitude %.4f m (a = %.3f m), mean %.4f m, rms residual %.4f m; g11 spread "
+              "%.4f m; %zu particles, %llu steps in %.1f s\n",
+              f.amplitude, a, f.mean, f.rms_residual, spread, s.fluid_particles,
+              static_cast<unsigned long long>(s.steps), s.wall_seconds);
+  if (::testing::Test::HasFailure()) return; // keep the outputs for a look
+  fs::remove_all(out);
+}
+
+} // namespace
+} // namespace houle
