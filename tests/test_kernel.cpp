@@ -264,3 +264,17 @@ TYPED_TEST(KernelTest, PairLoopNeverUsesGradientBeyondSupport) {
 }
 
 } // namespace
+
+// The pair loop's exponential (GaussianExp: table of exp(-k/32) times a Taylor polynomial of
+// degree 6) against std::exp over the whole support: its truncation bound is d^7/7! < 6e-15 with
+// d < 1/32, so 1e-14 relative leaves room for rounding only.
+TEST(KernelGaussianExp, MatchesStdExpOverTheSupport) {
+  const houle::GaussianExp fast;
+  double worst = 0.0;
+  for (int i = 0; i < 900000; ++i) {
+    const double s = 9.0 * i / 900000.0;
+    worst = std::max(worst, std::abs(fast(s) / std::exp(-s) - 1.0));
+  }
+  std::printf("[ measured ] GaussianExp worst relative error on [0, 9): %.2e\n", worst);
+  EXPECT_LT(worst, 1e-14);
+}

@@ -1,10 +1,37 @@
 #pragma once
 // The paper's kernel: a Gaussian truncated at 3 eps and shifted so that it vanishes there
 // (seed eq. 1; scheme.md 1). The normalisation N_d makes its integral exactly one.
+#include <array>
 #include <cmath>
 #include <numbers>
 
 namespace houle {
+
+/// exp(-s) for 0 <= s < 9 without a libm call, for the pair loop: exp(-s) = exp(-s_k) exp(-d)
+/// with s_k = k / 32 tabulated and d = s - s_k in [0, 1/32) by its Taylor series to d^6. The
+/// truncation error is below d^7/7! < 6e-15 relative (tested against std::exp).
+class GaussianExp {
+public:
+  static constexpr int kPerUnit = 32;
+  static constexpr int kSize = 9 * kPerUnit + 2;
+
+  GaussianExp() {
+    for (int k = 0; k < kSize; ++k) table_[static_cast<std::size_t>(k)] = std::exp(-static_cast<double>(k) / kPerUnit);
+  }
+
+  double operator()(double s) const {
+    const double scaled = s * kPerUnit;
+    const int k = static_cast<int>(scaled);
+    const double d = (scaled - k) * (1.0 / kPerUnit);
+    // exp(-d) = 1 - d + d^2/2 - d^3/6 + d^4/24 - d^5/120 + d^6/720, in Horner form.
+    const double p =
+        1.0 - d * (1.0 - d * (0.5 - d * (1.0 / 6 - d * (1.0 / 24 - d * (1.0 / 120 - d * (1.0 / 720))))));
+    return table_[static_cast<std::size_t>(k)] * p;
+  }
+
+private:
+  std::array<double, kSize> table_{};
+};
 
 template <int D> class TruncatedGaussian {
 public:
@@ -38,11 +65,12 @@ public:
   }
 
   /// F(r) such that grad_i W_ij = F(r) x_ij (scheme.md 1); F < 0 inside the support.
-  /// The caller guarantees r2 < radius2().
-  double gradient_factor(double r2) const { return grad_scale_ * std::exp(-r2 * inv_eps2_); }
+  /// The caller guarantees r2 < radius2() (the exponential table covers r < 3 eps only).
+  double gradient_factor(double r2) const { return grad_scale_ * exp_(r2 * inv_eps2_); }
 
 private:
   static inline const double kExpMinus9 = std::exp(-9.0);
+  static inline const GaussianExp exp_{};
   double eps_, inv_eps2_, inv_norm_, grad_scale_, radius_, radius2_;
 };
 
