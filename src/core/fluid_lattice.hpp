@@ -9,6 +9,16 @@
 
 namespace houle {
 
+/// Points closer than this fraction of dx are treated as equal when counting lattice points.
+inline constexpr double kLatticeTolerance = 1e-6;
+
+/// Number of lattice points lo + (k + 1/2) dx strictly below hi (docs/case-file.md, [[fluid]]);
+/// the one rule used both to generate particles and to check blocks at parse time.
+inline long lattice_count(double lo, double hi, double dx) {
+  const double q = (hi - lo) / dx - 0.5 - kLatticeTolerance;
+  return q > 0.0 ? static_cast<long>(std::ceil(q)) : 0;
+}
+
 /// True when the 2D point (x, y) is inside the polygon (even-odd rule).
 inline bool polygon_contains(const std::vector<std::vector<double>>& poly, double x, double y) {
   bool inside = false;
@@ -50,8 +60,7 @@ template <class Emit> void for_each_lattice_point(const FluidSpec& f, int dim, d
   std::vector<double> lo, hi;
   fluid_bounds(f, dim, lo, hi);
   std::vector<long> n(static_cast<std::size_t>(dim));
-  for (std::size_t k = 0; k < n.size(); ++k)
-    n[k] = std::max(0L, static_cast<long>(std::floor((hi[k] - lo[k]) / dx + 1e-6)));
+  for (std::size_t k = 0; k < n.size(); ++k) n[k] = lattice_count(lo[k], hi[k], dx);
   std::vector<double> x(static_cast<std::size_t>(dim));
   const long nz = dim == 3 ? n[2] : 1;
   for (long kz = 0; kz < nz; ++kz)

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/fluid_lattice.hpp"
 #include "io/case_schema.hpp"
 #include "waves/piston_wavemaker.hpp"
 #include "waves/time_series_motion.hpp"
@@ -23,7 +24,7 @@ namespace {
 
 // Positions closer than this fraction of dx are treated as equal: the lattice is built from
 // sums of dx, so exact comparisons would turn rounding into spurious errors.
-constexpr double lattice_tolerance = 1e-6;
+constexpr double lattice_tolerance = kLatticeTolerance;
 
 // ---------------------------------------------------------------------------------------------
 // Formatting values for messages and for to_toml.
@@ -209,11 +210,6 @@ double norm(const std::vector<double>& a) {
   return std::sqrt(dot(a, a));
 }
 
-/// Number of lattice points lo + (k + 1/2) dx strictly below hi.
-long lattice_count(double lo, double hi, double dx) {
-  const double q = (hi - lo) / dx - 0.5 - lattice_tolerance;
-  return q > 0.0 ? static_cast<long>(std::ceil(q)) : 0;
-}
 
 struct Polygon {
   std::vector<std::vector<double>> v;
@@ -241,18 +237,8 @@ struct Polygon {
     }
     return 0.5 * a;
   }
-  /// Crossing-number test; a point exactly on an edge falls on one side consistently.
-  [[nodiscard]] bool contains(double x, double z) const {
-    bool inside = false;
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
-      const auto& a = v[i];
-      const auto& b = v[j];
-      if ((a[1] > z) != (b[1] > z) && x < (b[0] - a[0]) * (z - a[1]) / (b[1] - a[1]) + a[0]) {
-        inside = !inside;
-      }
-    }
-    return inside;
-  }
+  /// Crossing-number test, the same as the particle generator's (core/fluid_lattice.hpp).
+  [[nodiscard]] bool contains(double x, double z) const { return polygon_contains(v, x, z); }
 };
 
 /// The particles of one block: a box is a product of per-axis lattices (kept implicit, since a
