@@ -36,6 +36,13 @@ demo: build
 test: build
 	cd $(BUILD) && OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive ctest --output-on-failure -j $(JOBS)
 
+# Wave-flume validation (docs/validation/wave-flume.md): four frequencies, table and figures in
+# results/wave-flume/. About 40 min of 2 cores in full; WAVE_FLUME_ARGS=--quick for a check.
+.PHONY: validate-wave-flume
+WAVE_FLUME_ARGS ?=
+validate-wave-flume: build
+	/usr/bin/python3 validation/wave_flume.py --houle $(HOULE) $(WAVE_FLUME_ARGS)
+
 bench: build
 	$(BUILD)/houle_bench --benchmark_counters_tabular=true
 

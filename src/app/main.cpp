@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include "app/analyze_waves.hpp"
 #include "app/progress.hpp"
 #include "houle/version.hpp"
 #include "io/atomic_file.hpp"
@@ -76,12 +77,15 @@ int main(int argc, char** argv) {
   check->add_option("case", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
   check->add_option("--set", overrides, "Override a case key: section.key=value")->take_all();
 
+  const auto analyze_waves = houle::app::add_analyze_waves(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  if (const auto code = analyze_waves()) return *code;
   if (threads > 0) omp_set_num_threads(threads);
 
   houle::CaseConfig config;
