@@ -107,6 +107,9 @@ if(HOULE_BUILD_TESTS)
   if(MPI_CXX_FOUND)
     function(houle_mpi_test case)
       get_filename_component(name ${case} NAME)
+      houle_mpi_test_named(${name} ${case} ${ARGN})
+    endfunction()
+    function(houle_mpi_test_named name case)
       add_test(NAME mpi.${name}
         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/mpi_compare.py
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
@@ -116,10 +119,21 @@ if(HOULE_BUILD_TESTS)
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
     endfunction()
     houle_mpi_test(cases/hydrostatic_tank_2d)
-    houle_mpi_test(cases/dam_break_2d --set output.forces=true)
+    # Slabs recut every 10 steps whatever the imbalance (threshold 1): the comparison holds with
+    # bounds that move.
+    houle_mpi_test(cases/dam_break_2d --set output.forces=true --expect-rebalance
+      --set parallel.rebalance_interval=10 --set parallel.rebalance_threshold=1)
     houle_mpi_test(tests/mpi/shaken_tank_2d)
-    houle_mpi_test(tests/mpi/moving_block_2d --steps 60 --expect-migration)
-    houle_mpi_test(tests/mpi/piston_block_2d --steps 320 --expect-migration --expect-empty-slab)
+    # Migration across fixed slab bounds (rebalancing would move the bounds with the block).
+    houle_mpi_test(tests/mpi/moving_block_2d --steps 60 --expect-migration
+      --set parallel.rebalance_interval=0)
+    # The first slab drains: with rebalancing off it ends empty; with it on (a check every 10
+    # steps) the bounds follow the block and every process keeps particles.
+    houle_mpi_test(tests/mpi/piston_block_2d --steps 320 --expect-migration --expect-empty-slab
+      --set parallel.rebalance_interval=0)
+    houle_mpi_test_named(piston_block_2d_rebalanced tests/mpi/piston_block_2d --steps 320
+      --expect-migration --expect-rebalance --expect-balance-gain
+      --set parallel.rebalance_interval=10)
     # Checkpoints written and read on other numbers of processes, and interrupts.
     function(houle_mpi_restart_test scenario case)
       get_filename_component(name ${case} NAME)
@@ -131,7 +145,9 @@ if(HOULE_BUILD_TESTS)
       set_tests_properties(mpi.${scenario}.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
     endfunction()
-    houle_mpi_restart_test(restart cases/dam_break_2d)
+    # Rebalanced every 4 steps: a restart on as many processes keeps the rebalanced slabs.
+    houle_mpi_restart_test(restart cases/dam_break_2d --set parallel.rebalance_interval=4
+      --set parallel.rebalance_threshold=1)
     houle_mpi_restart_test(interrupt cases/dam_break_2d --steps 300 --set simulation.dx=0.015)
   endif()
 endif()

@@ -16,6 +16,7 @@ particles), and SPH amplifies such round-off chaotically over long runs.
 """
 import argparse
 import csv
+import json
 import os
 import re
 import subprocess
@@ -30,12 +31,15 @@ def last_snapshot(out):
     return read_vtu(snapshots(out)[-1][1])
 
 
-def check_pieces(out, n, ref_ids, bounds, dx):
+def check_pieces(out, n, ref_ids, final_bounds, dx):
     """Problems with the snapshots of a run on n > 1 processes: each must be a .pvtu naming n
-    pieces, one per process, that hold every particle of the serial run exactly once, each in
-    the piece of the slab it lies in (bounds: the n - 1 inner slab bounds)."""
+    pieces, one per process, that hold every particle of the serial run exactly once, the pieces
+    slabs in the order of the processes (piece r left of piece r + 1) and, in the last snapshot,
+    each particle in the slab of final_bounds (the n - 1 inner bounds run.json gives: the slabs
+    move when the run rebalances them)."""
     problems = []
-    for t, path in snapshots(out):
+    series = snapshots(out)
+    for index, (t, path) in enumerate(series):
         if not path.endswith(".pvtu"):
             problems.append(f"{os.path.basename(path)} is not a .pvtu")
             continue
@@ -44,15 +48,21 @@ def check_pieces(out, n, ref_ids, bounds, dx):
             problems.append(f"{os.path.basename(path)} names {len(pieces)} pieces, not {n}")
             continue
         ids = []
+        right_end = -np.inf  # the rightmost particle of the pieces so far
         for r, piece in enumerate(pieces):
             p = read_piece(piece)
             ids.append(p["id"])
             x = p["Points"][:, 0]
-            lo = bounds[r - 1] if r > 0 else -np.inf
-            hi = bounds[r] if r < n - 1 else np.inf
-            outside = int(np.sum((x < lo - 0.25 * dx) | (x > hi + 0.25 * dx)))
-            if outside:
-                problems.append(f"t = {t:.4g}: piece {r} holds {outside} particles of other slabs")
+            if len(x) and x.min() < right_end:
+                problems.append(f"t = {t:.4g}: piece {r} reaches left of piece {r - 1}")
+            right_end = max(right_end, x.max()) if len(x) else right_end
+            if index == len(series) - 1:
+                lo = final_bounds[r - 1] if r > 0 else -np.inf
+                hi = final_bounds[r] if r < n - 1 else np.inf
+                outside = int(np.sum((x < lo) | (x >= hi)))
+                if outside:
+                    problems.append(f"t = {t:.4g}: piece {r} holds {outside} particles of other "
+                                    "slabs")
         ids = np.sort(np.concatenate(ids))
         if not np.array_equal(ids, ref_ids):
             problems.append(f"t = {t:.4g}: the pieces hold {len(ids)} particles "
@@ -157,6 +167,11 @@ def main():
                     help="fail unless some particle ends in another slab than it started in")
     ap.add_argument("--expect-empty-slab", action="store_true",
                     help="fail unless a slab of the largest number of processes ends empty")
+    ap.add_argument("--expect-rebalance", action="store_true",
+                    help="fail unless every run on several processes rebalanced its slabs")
+    ap.add_argument("--expect-balance-gain", action="store_true",
+                    help="fail unless, on several processes, the imbalance measured after the "
+                         "last rebalance is below the one that triggered it")
     args = ap.parse_args()
     sets = []
     for s in args.sets:
@@ -196,13 +211,16 @@ def main():
             failed = True
             if not diffs:
                 continue
-        # How many particles ended in another slab than they started in, and which slabs ended
-        # empty (slabs by count, as src/parallel/slab_decomposition.hpp places them).
+        # How many particles ended in another slab than they started in (the first slabs by
+        # count, as src/parallel/slab_decomposition.hpp places them; the last ones from
+        # run.json, moved by rebalancing), and which slabs ended empty.
         bounds = slab_bounds(np.sort(first["Points"][:, 0]), n)
-        end_slab = np.searchsorted(bounds, ref["Points"][:, 0], side="right")
+        decomposition = json.load(open(os.path.join(out, "run.json"))).get("decomposition", {})
+        final_bounds = decomposition.get("inner_bounds", bounds)
+        end_slab = np.searchsorted(final_bounds, ref["Points"][:, 0], side="right")
         moved = int(np.sum(np.searchsorted(bounds, first["Points"][:, 0], side="right") != end_slab))
         empty = [r for r in range(n) if not np.any(end_slab == r)]
-        pieces = check_pieces(out, n, ref["id"], bounds, dx) if n > 1 else []
+        pieces = check_pieces(out, n, ref["id"], final_bounds, dx) if n > 1 else []
         for problem in pieces:
             print(f"  np {n}: {problem}")
         failed = failed or bool(pieces)
@@ -217,6 +235,27 @@ def main():
         if args.expect_migration and n > 1 and moved == 0:
             print(f"  np {n}: no particle crossed a slab boundary, the test does not test migration")
             failed = True
+        if n > 1 and decomposition.get("rebalances"):
+            d = decomposition
+            e = d["rebalance_effect"] or {}
+            effect = (f"imbalance {e['imbalance_before']:.3f} -> expected {e['expected']:.3f}, "
+                      f"measured {e['measured']:.3f}" if e else "not measured")
+            print(f"  np {n}: {d['rebalances']} rebalances in {d['checks']} checks; the last "
+                  f"measured: {effect}; largest {d['max_imbalance']:.3f}, last "
+                  f"{d['last_imbalance']:.3f}; particles per process {d['particles_per_process']}")
+        if args.expect_rebalance and n > 1:
+            d = decomposition
+            if not d.get("rebalances"):
+                print(f"  np {n}: the slabs were never rebalanced, the test does not test it")
+                failed = True
+        if args.expect_balance_gain and n > 1:
+            d = decomposition
+            if not d.get("rebalance_effect"):
+                print(f"  np {n}: no check followed a rebalance, its effect is not tested")
+                failed = True
+            elif not d["rebalance_effect"]["measured"] < d["rebalance_effect"]["imbalance_before"]:
+                print(f"  np {n}: FAIL: rebalancing did not lower the imbalance")
+                failed = True
         if args.expect_empty_slab and n == max(args.processes) and not empty:
             print(f"  np {n}: no slab ended empty, the test does not test an empty process")
             failed = True

@@ -14,10 +14,10 @@ struct MotionSpec {
                               ///< | "piston_focused" | "time_series"
   // sinusoidal: x_w(t) = x_w(0) + direction * amplitude * ramp(t) * sin(2 pi t / period)
   // piston_regular: s(t) = (S/2) ramp(t) sin(2 pi t / period), S from Biesel for height = 2 a
-  double amplitude = 0.0;     ///< m (sinusoidal; piston_regular: the wave amplitude H/2)
-  double period = 1.0;        ///< s
-  double ramp_periods = 0.0;  ///< number of periods of the smooth start-up ramp (piston_regular:
-                              ///< the parser fills 3 when absent)
+  double amplitude = 0.0;        ///< m (sinusoidal; piston_regular: the wave amplitude H/2)
+  double period = 1.0;           ///< s
+  double ramp_periods = 0.0;     ///< number of periods of the smooth start-up ramp (piston_regular:
+                                 ///< the parser fills 3 when absent)
   std::vector<double> direction; ///< unit vector; defaults to the wall normal
   // wave-makers (src/waves/piston_wavemaker.hpp)
   std::optional<double> height; ///< wave height H (piston_regular), A (piston_solitary) (m)
@@ -40,12 +40,12 @@ struct WallSpec {
 };
 
 struct FluidSpec {
-  std::string type = "box";  ///< "box" | "polygon" (2D only)
-  std::vector<double> min;   ///< box corner (m)
-  std::vector<double> max;   ///< box corner (m)
+  std::string type = "box";                  ///< "box" | "polygon" (2D only)
+  std::vector<double> min;                   ///< box corner (m)
+  std::vector<double> max;                   ///< box corner (m)
   std::vector<std::vector<double>> vertices; ///< polygon vertices, counter-clockwise or not (m)
-  std::vector<double> velocity;  ///< initial velocity (m/s); zero by default
-  bool hydrostatic = true;   ///< initial pressure rho0 g (z_top - z) if true, zero otherwise
+  std::vector<double> velocity;              ///< initial velocity (m/s); zero by default
+  bool hydrostatic = true; ///< initial pressure rho0 g (z_top - z) if true, zero otherwise
   int line = 0;
 };
 
@@ -68,28 +68,28 @@ struct SimulationSpec {
   double rho0 = 1000.0;      ///< reference density (kg/m^3)
   std::optional<double> c0;  ///< artificial sound speed (m/s); if unset, c0_factor sqrt(g H)
   double c0_factor = 10.0;
-  std::vector<double> gravity; ///< defaults to -9.81 along the last axis
-  double t_end = 0.0;        ///< s, required
-  double cfl = 0.3;          ///< acoustic Courant number C_cfl (scheme.md 4)
-  double force_factor = 0.25; ///< C_f of the force criterion (scheme.md 4)
+  std::vector<double> gravity;    ///< defaults to -9.81 along the last axis
+  double t_end = 0.0;             ///< s, required
+  double cfl = 0.3;               ///< acoustic Courant number C_cfl (scheme.md 4)
+  double force_factor = 0.25;     ///< C_f of the force criterion (scheme.md 4)
   std::string integrator = "rk3"; ///< "rk3" (SSP Runge-Kutta 3) | "rk2" (SSP Runge-Kutta 2)
-  std::optional<double> dt_max; ///< optional cap on the time step (s)
+  std::optional<double> dt_max;   ///< optional cap on the time step (s)
 };
 
 struct SchemeSpec {
   std::string density_diffusion = "rusanov"; ///< "rusanov" | "none"
-  double eta_flux = 1.0;             ///< coefficient of the Rusanov flux (scheme.md 2)
-  std::string flux_jump = "hydrostatic"; ///< "hydrostatic" | "plain" | "linear" (scheme.md 2)
-  bool ghost_hydrostatic = true;     ///< hydrostatic ghost density (scheme.md 3)
-  double artificial_viscosity = 0.0; ///< Monaghan alpha; 0 = off
+  double eta_flux = 1.0;                     ///< coefficient of the Rusanov flux (scheme.md 2)
+  std::string flux_jump = "hydrostatic";     ///< "hydrostatic" | "plain" | "linear" (scheme.md 2)
+  bool ghost_hydrostatic = true;             ///< hydrostatic ghost density (scheme.md 3)
+  double artificial_viscosity = 0.0;         ///< Monaghan alpha; 0 = off
 };
 
 /// A wave-absorbing damping zone (src/waves/damping_zone.hpp) from `start` to `start + length`
 /// along the horizontal axis `axis`.
 struct DampingSpec {
-  double start = 0.0;              ///< m
-  double length = 0.0;             ///< m
-  int axis = 0;                    ///< 0 = x (the flume axis); 1 = y in 3D
+  double start = 0.0;               ///< m
+  double length = 0.0;              ///< m
+  int axis = 0;                     ///< 0 = x (the flume axis); 1 = y in 3D
   std::optional<double> relaxation; ///< beta at the end (1/s); parser: sqrt(|g| / H)
   int line = 0;
 };
@@ -101,16 +101,23 @@ struct DomainSpec {
 
 struct OutputSpec {
   std::string dir = "out";
-  double interval = 0.0;           ///< s between particle (VTU) outputs; 0 = t_end / 20
-  std::vector<std::string> fields; ///< empty = every field
-  double probe_interval = 0.0;     ///< s between probe samples; 0 = every output interval / 10
-  double gauge_interval = 0.0;     ///< s between gauge samples; 0 = like probe_interval
+  double interval = 0.0;             ///< s between particle (VTU) outputs; 0 = t_end / 20
+  std::vector<std::string> fields;   ///< empty = every field
+  double probe_interval = 0.0;       ///< s between probe samples; 0 = every output interval / 10
+  double gauge_interval = 0.0;       ///< s between gauge samples; 0 = like probe_interval
   double diagnostics_interval = 0.0; ///< s between diagnostics rows; 0 = like probe_interval
   double checkpoint_interval = 0.0;  ///< simulated s between checkpoints; 0 = none on that clock
   double checkpoint_wall_interval = 1800.0; ///< wall-clock s between checkpoints; 0 = none
   int checkpoint_keep = 3;                  ///< checkpoints kept in OUT_DIR/checkpoints, the newest
-  bool forces = false;               ///< write forces.csv: wall forces, impulses, fluid momentum
-  double force_interval = 0.0;       ///< s between rows of forces.csv; 0 = like probe_interval
+  bool forces = false;         ///< write forces.csv: wall forces, impulses, fluid momentum
+  double force_interval = 0.0; ///< s between rows of forces.csv; 0 = like probe_interval
+};
+
+/// How a run on several processes shares the work (src/parallel/, docs/cluster.md); ignored on
+/// one process.
+struct ParallelSpec {
+  int rebalance_interval = 50;      ///< steps between checks of the load balance; 0 = never
+  double rebalance_threshold = 1.1; ///< rebalance when max/mean cost of the processes exceeds it
 };
 
 struct CaseConfig {
@@ -119,6 +126,7 @@ struct CaseConfig {
   SchemeSpec scheme;
   DomainSpec domain;
   OutputSpec output;
+  ParallelSpec parallel;
   std::vector<FluidSpec> fluids;
   std::vector<WallSpec> walls;
   std::vector<ProbeSpec> probes;

@@ -222,7 +222,6 @@ double norm(const std::vector<double>& a) {
   return std::sqrt(dot(a, a));
 }
 
-
 struct Polygon {
   std::vector<std::vector<double>> v;
 
@@ -895,10 +894,10 @@ KeyValue CaseReader::read_value(const toml::node& node, const KeySpec& key, cons
       }
       const double v = item.value<double>().value();
       if (!std::isfinite(v) || !key.range.contains(v)) {
-        fail(&node, fmt::format("{} = {}: every entry must be {} ({}); {} is not",
-                                label(p, key.key), format_node(node),
-                                key.range.unbounded() ? "finite" : key.range.describe(),
-                                key.range.why, format_node(item)));
+        fail(&node,
+             fmt::format("{} = {}: every entry must be {} ({}); {} is not", label(p, key.key),
+                         format_node(node), key.range.unbounded() ? "finite" : key.range.describe(),
+                         key.range.why, format_node(item)));
       }
       out.push_back(v);
     }
@@ -971,6 +970,7 @@ void CaseReader::read_sections() {
   read_section({"scheme", -1}, &config_.scheme);
   read_section({"domain", -1}, &config_.domain);
   read_section({"output", -1}, &config_.output);
+  read_section({"parallel", -1}, &config_.parallel);
   const auto entries = [&](std::string_view name) {
     const auto* a = root_.get_as<toml::array>(name);
     return a ? static_cast<int>(a->size()) : 0;
@@ -1190,8 +1190,7 @@ void CaseReader::fill_and_check_motion(std::size_t i) {
   const std::string own_list =
       own.empty() ? std::string("no other key than direction") : "the keys " + join(own, ", ");
   const auto not_used = [&](const char* key) {
-    fail_key(p, key,
-             fmt::format("not a key of type {}, which takes {}", quote(type), own_list));
+    fail_key(p, key, fmt::format("not a key of type {}, which takes {}", quote(type), own_list));
   };
   for (const char* key : {"height", "heights", "depth", "focus_distance", "focus_time"}) {
     if (given(key) && !uses(key)) {
@@ -1246,8 +1245,8 @@ void CaseReader::fill_and_check_motion(std::size_t i) {
     if (!given("ramp_periods")) {
       m.ramp_periods = 3.0;
     }
-    if (m.height && given("amplitude") && std::abs(*m.height - 2.0 * m.amplitude) >
-                                              1e-12 * std::abs(*m.height)) {
+    if (m.height && given("amplitude") &&
+        std::abs(*m.height - 2.0 * m.amplitude) > 1e-12 * std::abs(*m.height)) {
       fail_key(p, "amplitude",
                fmt::format("conflicts with height = {} m: give the wave height H or the "
                            "amplitude a = H/2, not both",
@@ -1263,9 +1262,8 @@ void CaseReader::fill_and_check_motion(std::size_t i) {
       m.height = 2.0 * m.amplitude;
     }
     m.amplitude = 0.5 * *m.height;
-    build("height", [&] {
-      waves::PistonRegularMotion(*m.height, m.period, *m.depth, m.ramp_periods, g);
-    });
+    build("height",
+          [&] { waves::PistonRegularMotion(*m.height, m.period, *m.depth, m.ramp_periods, g); });
   } else if (type == "piston_solitary") {
     if (!m.height) {
       missing("height", "the solitary wave height A above still water (m)");
@@ -1534,6 +1532,9 @@ ConstKeyTarget const_target(const CaseConfig& c, std::string_view section, std::
   if (section == "output") {
     return &c.output;
   }
+  if (section == "parallel") {
+    return &c.parallel;
+  }
   if (section == "fluid") {
     return &c.fluids[i];
   }
@@ -1555,8 +1556,8 @@ ConstKeyTarget const_target(const CaseConfig& c, std::string_view section, std::
 void write_keys(std::string& out, const CaseConfig& c, std::string_view section, std::size_t i) {
   for (const auto* key : section_keys(section)) {
     const std::string value = format_value(key->get(const_target(c, section, i)));
-    const bool absent = value.empty() || value == "[]" ||
-                        (value == "\"\"" && key->presence == Presence::Computed);
+    const bool absent =
+        value.empty() || value == "[]" || (value == "\"\"" && key->presence == Presence::Computed);
     const std::string units = key->units.empty() ? "" : fmt::format(" ({})", key->units);
     if (absent) {
       out += fmt::format("# {}: {}{}\n", key->key, key->default_text, units);

@@ -95,6 +95,13 @@ std::vector<SectionSpec> make_sections() {
        "The box particles must stay in: a particle leaving it stops the run. Give both `min` and "
        "`max`, or neither: the solver then chooses it."},
       {"output", false, false, "What is written, where, and how often."},
+      {"parallel", false, false,
+       "How a run on several processes (`mpirun -np N houle run`, docs/cluster.md) shares the "
+       "work; ignored on one process. The domain is cut into slabs along its longest horizontal "
+       "axis, first with equal particle counts; every `rebalance_interval` steps the processes "
+       "compare their measured cost (the pair interactions of the last step plus one per "
+       "particle) and, when the largest exceeds the mean by more than `rebalance_threshold`, "
+       "the slab bounds are recut so that each slab gets an equal share of the cost."},
       {"fluid", true, true,
        "A block of fluid particles at rest on a square (cubic) lattice of spacing `dx`. A box "
        "holds the particles `min + (k + 1/2) dx` (per axis) that lie inside it; a polygon "
@@ -275,6 +282,23 @@ std::vector<KeySpec> make_keys() {
                               .default_text = "automatic",
                               .units = "m",
                               .description = "upper corner of the domain"}),
+      // [parallel]
+      bind<&ParallelSpec::rebalance_interval>(
+          {.section = "parallel",
+           .key = "rebalance_interval",
+           .kind = KeyKind::Int,
+           .default_text = "50",
+           .description = "time steps between two checks of the load balance; 0 keeps the "
+                          "first slab bounds for the whole run",
+           .range = non_negative("a number of steps cannot be negative")}),
+      bind<&ParallelSpec::rebalance_threshold>(
+          {.section = "parallel",
+           .key = "rebalance_threshold",
+           .default_text = "1.1",
+           .description = "the slab bounds are recut when the largest cost of a process "
+                          "exceeds the mean cost by this factor",
+           .range = {.lo = 1.0,
+                     .why = "the largest cost is never below the mean (1 is perfect balance)"}}),
       // [output]
       bind<&OutputSpec::dir>({.section = "output",
                               .key = "dir",

@@ -2,7 +2,8 @@
 // Splits a solver's particles among the processes of the run: slab axis and bounds from the
 // particles every process has built (the case set-up is deterministic, so all processes start
 // from the same full set), then each keeps the particles of its slab and installs its
-// SlabDomain. With one process it does nothing.
+// SlabDomain. With one process it does nothing. The bounds start balanced by particle count; the
+// domain rebalances them by measured cost as the flow moves (rebalance.hpp).
 #include <limits>
 #include <memory>
 #include <vector>
@@ -22,7 +23,9 @@ inline double halo_width(const SolverOptions& o, double support) {
   return gradient ? 2.0 * support : support;
 }
 
-template <int D> void decompose(Solver<D>& solver, const Communicator& comm) {
+/// `rebalance`: when the slab bounds are recomputed from the measured cost during the run.
+template <int D>
+void decompose(Solver<D>& solver, const Communicator& comm, RebalanceOptions rebalance = {}) {
   if (comm.size() == 1) return;
   ParticleSet<D>& p = solver.particles();
   double lo[D], hi[D];
@@ -40,9 +43,9 @@ template <int D> void decompose(Solver<D>& solver, const Communicator& comm) {
   coords.reserve(p.size());
   for (const Vec<D>& x : p.pos)
     coords.push_back(x[axis]);
-  auto domain =
-      std::make_shared<SlabDomain<D>>(comm, axis, slab_bounds(std::move(coords), comm.size()),
-                                      halo_width(solver.options(), solver.kernel().radius()));
+  auto domain = std::make_shared<SlabDomain<D>>(
+      comm, axis, slab_bounds(std::move(coords), comm.size()),
+      halo_width(solver.options(), solver.kernel().radius()), rebalance);
   std::vector<std::uint32_t> keep;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (domain->owns(p.pos[i])) keep.push_back(static_cast<std::uint32_t>(i));

@@ -4,14 +4,18 @@
 // slab), and the migration of particles that crossed a slab boundary. The solver calls it at
 // every right-hand-side evaluation (halo) and after every step (migration); with one process
 // there is no domain and the solver runs exactly as before.
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+#include <numeric>
 #include <vector>
 
 #include "boundary/ghosts.hpp"
 #include "core/particles.hpp"
 #include "parallel/communicator.hpp"
+#include "parallel/rebalance.hpp"
 #include "parallel/slab_decomposition.hpp"
 
 namespace houle::parallel {
@@ -62,12 +66,34 @@ struct Traffic {
   double exchange_seconds = 0.0;
 };
 
+/// The load balance of the run so far (run.json's "decomposition").
+struct BalanceStats {
+  std::uint64_t checks = 0, rebalances = 0;
+  double last_imbalance = 1.0; ///< max/mean cost at the last check
+  double max_imbalance = 1.0;  ///< the largest of the checks
+  /// Sums over the checks of the largest and of the mean cost: their ratio is the imbalance
+  /// averaged over the run, weighted by the work (the factor by which waiting for the slowest
+  /// process stretched the run).
+  double sum_largest = 0.0, sum_mean = 0.0;
+  double mean_imbalance() const { return sum_mean > 0.0 ? sum_largest / sum_mean : 1.0; }
+  /// The effect of the last rebalance that a later check measured: the imbalance that
+  /// triggered it, the one it expected (from its histogram) and the one measured at the check
+  /// after it (`effect_measured` false until a check followed a rebalance).
+  double before = 1.0, expected = 1.0, measured = 1.0;
+  bool effect_measured = false;
+  /// The last rebalance, until the next check measures it.
+  double pending_before = 1.0, pending_expected = 1.0;
+  bool pending = false;
+};
+
 template <int D> class SlabDomain {
 public:
   /// `bounds`: N + 1 slab bounds along `axis` (slab_decomposition.hpp); `halo_width`: how far
   /// beyond its slab a process must see the particles of the others.
-  SlabDomain(const Communicator& comm, int axis, std::vector<double> bounds, double halo_width)
-      : comm_(comm), axis_(axis), bounds_(std::move(bounds)), width_(halo_width) {}
+  SlabDomain(const Communicator& comm, int axis, std::vector<double> bounds, double halo_width,
+             RebalanceOptions rebalance = {})
+      : comm_(comm), axis_(axis), bounds_(std::move(bounds)), width_(halo_width),
+        rebalance_(rebalance) {}
 
   const Communicator& comm() const { return comm_; }
   int axis() const { return axis_; }
@@ -81,6 +107,67 @@ public:
   const ParticleSet<D>& halo() const { return halo_; }
 
   const Traffic& traffic() const { return traffic_; }
+  const BalanceStats& balance() const { return balance_; }
+  const RebalanceOptions& rebalance_options() const { return rebalance_; }
+
+  /// Replaces the slab bounds (N + 1 values, the same on every process): a restart that keeps
+  /// the checkpoint's decomposition. The caller moves the particles (migrate, keep_owned).
+  void set_bounds(std::vector<double> b) { bounds_ = std::move(b); }
+
+  /// After step `step`, in which this process evaluated `pairs` pair interactions: every
+  /// `interval` steps the processes compare their costs (pairs + particles); when
+  /// max/mean > threshold, new bounds are cut from the cost histogram along the axis
+  /// (rebalance.hpp) and the particles migrate to their new owners. Collective: every process
+  /// calls it after every step. Returns whether the bounds changed.
+  bool rebalance(ParticleSet<D>& owned, std::uint64_t step, std::uint64_t pairs) {
+    if (rebalance_.interval <= 0 || step % static_cast<std::uint64_t>(rebalance_.interval) != 0)
+      return false;
+    const auto N = static_cast<std::size_t>(comm_.size());
+    const std::uint64_t n = owned.size(), cost = pairs + n;
+    std::vector<std::uint64_t> costs(N, 0);
+    costs[static_cast<std::size_t>(comm_.rank())] = cost;
+    comm_.sum(costs); // exact: every process holds the same costs
+    const double now = imbalance<std::uint64_t>(costs);
+    ++balance_.checks;
+    balance_.sum_largest += static_cast<double>(*std::max_element(costs.begin(), costs.end()));
+    balance_.sum_mean +=
+        static_cast<double>(std::accumulate(costs.begin(), costs.end(), std::uint64_t{0})) /
+        static_cast<double>(N);
+    balance_.last_imbalance = now;
+    balance_.max_imbalance = std::max(balance_.max_imbalance, now);
+    if (balance_.pending) {
+      balance_.before = balance_.pending_before;
+      balance_.expected = balance_.pending_expected;
+      balance_.measured = now;
+      balance_.effect_measured = true;
+      balance_.pending = false;
+    }
+    if (!(now > rebalance_.threshold)) return false;
+    // The histogram: each particle weighs its process's cost per particle (the pairs of a
+    // particle are not counted one by one; within a slab the average stands for them).
+    double range[2] = {std::numeric_limits<double>::infinity(),
+                       std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < n; ++i) {
+      range[0] = std::min(range[0], owned.pos[i][axis_]);
+      range[1] = std::min(range[1], -owned.pos[i][axis_]);
+    }
+    comm_.min(range); // lo, -hi
+    CostHistogram h = CostHistogram::over(range[0], -range[1], 0.125 * width_);
+    const std::uint64_t per_particle = n > 0 ? (cost + n / 2) / n : 0;
+    for (std::size_t i = 0; i < n; ++i)
+      h.add(owned.pos[i][axis_], per_particle);
+    comm_.sum(std::span<std::uint64_t>(h.weight));
+    std::vector<double> b = balanced_bounds(h, comm_.size());
+    if (b == bounds_) return false;
+    bounds_ = std::move(b);
+    const std::vector<double> expected = slab_costs(h, bounds_);
+    balance_.pending_before = now;
+    balance_.pending_expected = imbalance<double>(expected);
+    balance_.pending = true;
+    ++balance_.rebalances;
+    migrate(owned);
+    return true;
+  }
 
   /// Exchanges the halo: every owned particle goes to each process whose extended slab
   /// contains it.
@@ -168,6 +255,8 @@ private:
   int axis_;
   std::vector<double> bounds_;
   double width_;
+  RebalanceOptions rebalance_;
+  BalanceStats balance_;
   ParticleSet<D> halo_;
   GhostSet<D> halo_ghosts_;
   Traffic traffic_;

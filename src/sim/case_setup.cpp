@@ -26,7 +26,8 @@ double water_depth(const CaseConfig& c) {
 
 double gravity_magnitude(const CaseConfig& c) {
   double g2 = 0.0;
-  for (double v : c.simulation.gravity) g2 += v * v;
+  for (double v : c.simulation.gravity)
+    g2 += v * v;
   return std::sqrt(g2);
 }
 
@@ -53,9 +54,9 @@ std::shared_ptr<const WallMotion> make_motion(const MotionSpec& m, double g) {
     return std::make_shared<waves::PistonSolitaryMotion>(need(m.height, "height"),
                                                          need(m.depth, "depth"), m.start_time, g);
   if (m.type == "piston_focused")
-    return std::make_shared<waves::PistonFocusedMotion>(
-        m.heights, need(m.depth, "depth"), need(m.focus_distance, "focus_distance"),
-        need(m.focus_time, "focus_time"), g);
+    return std::make_shared<waves::PistonFocusedMotion>(m.heights, need(m.depth, "depth"),
+                                                        need(m.focus_distance, "focus_distance"),
+                                                        need(m.focus_time, "focus_time"), g);
   if (m.type == "time_series") {
     if (!m.series_time.empty())
       return std::make_shared<waves::TimeSeriesMotion>(
@@ -130,7 +131,8 @@ template <int D> void domain_box(const CaseConfig& c, Vec<D>& lo, Vec<D>& hi) {
       hi[k] = std::max(hi[k], w.point[static_cast<std::size_t>(k)]);
     }
   double size = 0.0;
-  for (int k = 0; k < D; ++k) size = std::max(size, hi[k] - lo[k]);
+  for (int k = 0; k < D; ++k)
+    size = std::max(size, hi[k] - lo[k]);
   for (int k = 0; k < D; ++k) {
     lo[k] -= size;
     hi[k] += size;
@@ -145,8 +147,8 @@ std::vector<waves::DampingZone> make_damping_zones(const CaseConfig& c) {
     z.axis = d.axis;
     z.start = d.start;
     z.length = d.length;
-    z.relaxation = d.relaxation ? *d.relaxation
-                                : (H > 0.0 ? std::sqrt(gravity_magnitude(c) / H) : 0.0);
+    z.relaxation =
+        d.relaxation ? *d.relaxation : (H > 0.0 ? std::sqrt(gravity_magnitude(c) / H) : 0.0);
     zones.push_back(z);
   }
   return zones;
@@ -182,7 +184,8 @@ template <int D> Solver<D> make_solver(const CaseConfig& c) {
   domain_box<D>(c, lo, hi);
   Solver<D> solver(make_particles<D>(c), make_walls<D>(c), to_vec<D>(s.gravity), o, lo, hi);
   install_damping<D>(solver, c);
-  parallel::decompose<D>(solver, parallel::Communicator::world()); // one process: nothing
+  parallel::decompose<D>(solver, parallel::Communicator::world(), // one process: nothing
+                         {c.parallel.rebalance_interval, c.parallel.rebalance_threshold});
   return solver;
 }
 

@@ -195,6 +195,11 @@ public:
     s.out_dir = opt_.out_dir;
     cpu_seconds_ = comm.sum(process_cpu_seconds() - cpu_start);
     traffic_ = parallel::global_traffic(solver_);
+    if (solver_.domain()) { // the particles of each process at the end
+      particles_per_process_.assign(static_cast<std::size_t>(comm.size()), 0);
+      particles_per_process_[static_cast<std::size_t>(comm.rank())] = solver_.particles().size();
+      comm.sum(particles_per_process_);
+    }
     if (root_) write_run_json(s);
     return s;
   }
@@ -591,6 +596,28 @@ private:
                             {"migration_bytes", t.migration_bytes},
                             {"exchange_seconds_mean", traffic_.mean_exchange_seconds},
                             {"exchange_seconds_max", traffic_.max_exchange_seconds}};
+      // The slabs and the load balance (src/parallel/rebalance.hpp): the same on every process.
+      if (const auto* dom = solver_.domain()) {
+        const parallel::BalanceStats& b = dom->balance();
+        const std::vector<double>& bounds = dom->bounds();
+        j["decomposition"] = {
+            {"axis", dom->axis()},
+            {"inner_bounds", std::vector<double>(bounds.begin() + 1, bounds.end() - 1)},
+            {"particles_per_process", particles_per_process_},
+            {"rebalance_interval", dom->rebalance_options().interval},
+            {"rebalance_threshold", dom->rebalance_options().threshold},
+            {"checks", b.checks},
+            {"rebalances", b.rebalances},
+            {"last_imbalance", b.last_imbalance},
+            {"max_imbalance", b.max_imbalance},
+            {"mean_imbalance", b.mean_imbalance()},
+            // The last rebalance a later check measured (null before any).
+            {"rebalance_effect", b.effect_measured
+                                     ? nlohmann::ordered_json{{"imbalance_before", b.before},
+                                                              {"expected", b.expected},
+                                                              {"measured", b.measured}}
+                                     : nlohmann::ordered_json()}};
+      }
     }
     j["version"] = kVersion;
     j["git_revision"] = kGitRevision;
@@ -623,6 +650,7 @@ private:
   NeighborView<D> gauge_view_;
   double cpu_seconds_ = 0.0;
   parallel::GlobalTraffic traffic_;
+  std::vector<std::uint64_t> particles_per_process_;
   std::vector<std::uint64_t> crossings_per_wall_;
   double max_penetration_ = 0.0;
   double last_snapshot_time_ = -1.0;

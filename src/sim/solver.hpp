@@ -132,6 +132,7 @@ public:
   // --- parallel (src/parallel/): the subdomain of this process, null with one process --------
   void set_domain(std::shared_ptr<parallel::SlabDomain<D>> d) { domain_ = std::move(d); }
   const parallel::SlabDomain<D>* domain() const { return domain_.get(); }
+  parallel::SlabDomain<D>* domain() { return domain_.get(); }
 
   /// Wall positions at time t.
   std::vector<WallState<D>> wall_states(double t) const {
@@ -189,6 +190,7 @@ public:
 
   /// Advances one time step, never beyond t_stop. Returns the dt used.
   double step(double t_stop, const ViewHook& on_initial_view = {}) {
+    const std::uint64_t pairs_before = pairs_;
     compute_rates(t_);
     if (stage_observer_) stage_observer_(0, view_);
     if (on_initial_view) on_initial_view(t_, view_);
@@ -203,8 +205,8 @@ public:
       max_u2 = m[0];
       max_a2 = m[1];
     }
-    double dt = adaptive_time_step(opt_.limits, opt_.eps, opt_.c0, std::sqrt(max_u2),
-                                   std::sqrt(max_a2));
+    double dt =
+        adaptive_time_step(opt_.limits, opt_.eps, opt_.c0, std::sqrt(max_u2), std::sqrt(max_a2));
     dt = std::min(dt, opt_.dt_max);
     // Land exactly on t_stop rather than overshoot it; avoid a tiny last step.
     if (t_ + dt >= t_stop) {
@@ -248,7 +250,10 @@ public:
     dt_ = dt;
     ++step_;
     check_state();
-    if (domain_) domain_->migrate(p_); // parallel: particles that crossed a slab boundary
+    if (domain_) { // parallel: particles that crossed a slab boundary; the load balance
+      domain_->migrate(p_);
+      domain_->rebalance(p_, step_, pairs_ - pairs_before);
+    }
     if (step_ % kReorderInterval == 0) reorder();
     return dt;
   }

@@ -95,6 +95,10 @@ void save_solver(CheckpointWriter& w, const Solver<D>& s, const ParticleSet<D>& 
   w.put_text("walls.names", names);
   w.put("walls.point", std::span<const double>(detail::wall_points(s, s.time(), false)));
   w.put("walls.velocity", std::span<const double>(detail::wall_points(s, s.time(), true)));
+  // On several processes, the slab bounds of the moment: a restart on as many processes keeps
+  // them, and continues bit for bit even after the bounds were rebalanced.
+  if (const parallel::SlabDomain<D>* dom = s.domain())
+    w.put("parallel.slab_bounds", std::span<const double>(dom->bounds()));
 }
 
 template <int D> void save_solver(CheckpointWriter& w, const Solver<D>& s) {
@@ -154,7 +158,21 @@ template <int D> void restore_solver(const CheckpointReader& r, Solver<D>& s) {
                            "{} s): its motion or its time-series file changed",
                            s.walls()[k].name, h.time));
     }
-  if (const parallel::SlabDomain<D>* dom = s.domain()) {
+  if (parallel::SlabDomain<D>* dom = s.domain()) {
+    // The slabs: the checkpoint's when it was written on as many processes, else cut by particle
+    // count from the checkpoint's particles (not from the case's initial lattice: the flow has
+    // moved since).
+    const std::size_t N = static_cast<std::size_t>(dom->comm().size());
+    std::vector<double> bounds;
+    if (r.has("parallel.slab_bounds")) bounds = r.f64("parallel.slab_bounds");
+    if (bounds.size() != N + 1) {
+      std::vector<double> coords;
+      coords.reserve(p.size());
+      for (const Vec<D>& x : p.pos)
+        coords.push_back(x[dom->axis()]);
+      bounds = parallel::slab_bounds(std::move(coords), dom->comm().size());
+    }
+    dom->set_bounds(std::move(bounds));
     parallel::keep_owned(p, *dom);
     parallel::local_share<D>(h, dom->comm());
   }
