@@ -6,7 +6,6 @@
 
 #include <charconv>
 #include <fmt/format.h>
-#include <stdexcept>
 
 namespace houle {
 
@@ -15,12 +14,7 @@ std::vector<PvdSeries::Entry> read_pvd(const std::filesystem::path& path) {
   const auto fail = [&](const std::string& what) -> IoError {
     return IoError(fmt::format("cannot read '{}': {}", path.string(), what));
   };
-  std::vector<xml::Tag> tags;
-  try {
-    tags = xml::parse_tags(text);
-  } catch (const std::runtime_error& e) {
-    throw fail(e.what());
-  }
+  const std::vector<xml::Tag> tags = xml::parse_file_tags(path, text);
   bool collection = false;
   std::vector<PvdSeries::Entry> entries;
   for (const xml::Tag& t : tags) {

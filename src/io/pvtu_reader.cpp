@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstring>
 #include <fmt/format.h>
-#include <stdexcept>
 
 namespace houle {
 
@@ -16,12 +15,7 @@ PvtuFile parse_pvtu(std::string_view text, const std::filesystem::path& path) {
   const auto fail = [&](const std::string& what) -> IoError {
     return IoError(fmt::format("cannot read '{}': {}", path.string(), what));
   };
-  std::vector<xml::Tag> tags;
-  try {
-    tags = xml::parse_tags(text);
-  } catch (const std::runtime_error& e) {
-    throw fail(e.what());
-  }
+  const std::vector<xml::Tag> tags = xml::parse_file_tags(path, text);
   const auto file =
       std::find_if(tags.begin(), tags.end(), [](const xml::Tag& t) { return t.name == "VTKFile"; });
   if (file == tags.end() || file->get("type") != "PUnstructuredGrid")

@@ -11,7 +11,6 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
-#include <stdexcept>
 
 namespace houle {
 
@@ -135,12 +134,7 @@ public:
     if (underscore == std::string_view::npos) fail("the <AppendedData> section has no '_' mark");
     data_ = bytes_.substr(underscore + 1);
 
-    std::vector<xml::Tag> tags;
-    try {
-      tags = xml::parse_tags(bytes_.substr(0, appended));
-    } catch (const std::runtime_error& e) {
-      fail(e.what());
-    }
+    const std::vector<xml::Tag> tags = xml::parse_file_tags(source_, bytes_.substr(0, appended));
     const auto file = std::find_if(tags.begin(), tags.end(),
                                    [](const xml::Tag& t) { return t.name == "VTKFile"; });
     if (file == tags.end()) fail("no <VTKFile> tag");

@@ -1,5 +1,7 @@
 #include "io/xml_tags.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -80,6 +82,14 @@ std::vector<Tag> parse_tags(std::string_view text) {
     at = end + 1;
   }
   return tags;
+}
+
+std::vector<Tag> parse_file_tags(const std::filesystem::path& path, std::string_view text) {
+  try {
+    return parse_tags(text);
+  } catch (const std::runtime_error& e) {
+    throw IoError(fmt::format("cannot read '{}': {}", path.string(), e.what()));
+  }
 }
 
 std::string unescape(std::string_view text) {

@@ -1,7 +1,9 @@
 #pragma once
-// The little XML the readers of our own VTK files need (io/vtu_reader, io/pvd_reader): the tags
-// of a header, one after the other, with their attributes unescaped. Not a general XML parser:
-// no comments, CDATA or entities beyond the five that xml_escape_attribute writes.
+// The little XML the readers of our own VTK files need (io/vtu_reader, io/pvd_reader,
+// io/pvtu_reader): the tags of a header, one after the other, with their attributes unescaped.
+// Not a general XML parser: no comments, CDATA or entities beyond the five that
+// xml_escape_attribute writes.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,6 +27,10 @@ struct Tag {
 /// std::runtime_error naming the offset for an unterminated tag, a malformed attribute or an
 /// unknown entity.
 std::vector<Tag> parse_tags(std::string_view text);
+
+/// parse_tags for the text of the file `path`: the readers' error, an IoError "cannot read
+/// '<path>': <what is wrong>".
+std::vector<Tag> parse_file_tags(const std::filesystem::path& path, std::string_view text);
 
 /// Reverses xml_escape_attribute (&amp; &lt; &gt; &quot; &apos;). Throws std::runtime_error for
 /// any other entity.
