@@ -14,26 +14,11 @@
 
 #include "io/checkpoint_file.hpp"
 #include "parallel/communicator.hpp"
+#include "parallel/gather_particles.hpp"
 #include "parallel/slab_domain.hpp"
 #include "sim/solver.hpp"
 
 namespace houle::parallel {
-
-/// The particles of every process on the root, in the order of the processes, each process's
-/// own order kept (empty on the other processes); with one process, the solver's particles
-/// without a copy (`storage` unused).
-template <int D>
-const ParticleSet<D>& gather_in_process_order(const Solver<D>& s, ParticleSet<D>& storage) {
-  const SlabDomain<D>* dom = s.domain();
-  if (!dom) return s.particles();
-  std::vector<std::byte> mine;
-  const ParticleSet<D>& p = s.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    append_record(mine, p, i);
-  storage.resize(0);
-  unpack_records(dom->comm().gather_to_root(mine), storage);
-  return storage;
-}
 
 /// The number of particles of all processes.
 template <int D> std::uint64_t global_count(const Solver<D>& s) {

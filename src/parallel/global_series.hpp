@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "parallel/communicator.hpp"
+#include "parallel/gather_particles.hpp"
 #include "probes/diagnostics.hpp"
 #include "probes/pressure_probe.hpp"
 #include "probes/surface_gauge.hpp"
@@ -120,15 +121,8 @@ template <int D> GlobalTraffic global_traffic(const Solver<D>& s) {
 /// with one process, the solver's particles as they are, without a copy (`storage` unused).
 template <int D>
 const ParticleSet<D>& gather_particles(const Solver<D>& s, ParticleSet<D>& storage) {
-  const SlabDomain<D>* dom = s.domain();
-  if (!dom) return s.particles();
-  std::vector<std::byte> mine;
-  const ParticleSet<D>& p = s.particles();
-  for (std::size_t i = 0; i < p.size(); ++i)
-    append_record(mine, p, i);
-  const std::vector<std::byte> all = dom->comm().gather_to_root(mine);
-  storage.resize(0);
-  unpack_records(all, storage);
+  if (!s.domain()) return s.particles();
+  gather_in_process_order(s, storage);
   std::vector<std::uint32_t> order(storage.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(),
