@@ -23,10 +23,12 @@ See docs/validation/solitary.md.
 import argparse
 import json
 import math
-import subprocess
 import sys
 import time
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+from houle_run import run_logged  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 CASE = ROOT / "cases" / "solitary_wall_2d.toml"
@@ -93,16 +95,6 @@ def write_case(wall_x, path):
         out.append(b)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("".join(out))
-
-
-def run(cmd, log):
-    with open(log, "w") as fh:
-        fh.write("$ " + " ".join(cmd) + "\n")
-        fh.flush()
-        r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=ROOT)
-    if r.returncode != 0:
-        sys.stderr.write(Path(log).read_text()[-3000:])
-        raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}")
 
 
 def read_csv(path):
@@ -524,9 +516,9 @@ def main():
             run_dir.mkdir(parents=True, exist_ok=True)
             (run_dir / "command.txt").write_text(" ".join(cmd) + "\n")
             print(f"[{tag}] A = {A} m, wall at {wall_x} m, t_end = {t_end} s, dx = {dx} m", flush=True)
-            run(cmd, run_dir / "run.log")
+            run_logged(cmd, run_dir / "run.log")
         t_run = time.time() - t0
-        run([houle, "analyze-solitary", str(run_dir)], run_dir / "analyze.log")
+        run_logged([houle, "analyze-solitary", str(run_dir)], run_dir / "analyze.log")
         print((run_dir / "analyze.log").read_text().split("\n", 1)[1], end="", flush=True)
         a = json.loads((run_dir / "solitary-analysis.json").read_text())
         rj = json.loads((run_dir / "run.json").read_text()) if (run_dir / "run.json").exists() else {}

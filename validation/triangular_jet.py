@@ -32,7 +32,6 @@ import argparse
 import json
 import math
 import re
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -40,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+from houle_run import run_logged  # noqa: E402
 from houle_vtu import read_vtu  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -146,14 +146,7 @@ def run(houle, case, out, threads):
     out.mkdir(parents=True, exist_ok=True)
     cmd = [str(houle), "run", str(case), "--out", str(out), "--threads", str(threads)]
     start = time.time()
-    with open(out / "log.txt", "w") as fh:
-        fh.write("$ " + " ".join(cmd) + "\n")
-        fh.flush()
-        r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=ROOT,
-                           env={"OMP_NUM_THREADS": str(threads), "PATH": "/usr/bin:/bin"})
-    if r.returncode != 0:
-        sys.stderr.write((out / "log.txt").read_text()[-3000:])
-        raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}")
+    run_logged(cmd, out / "log.txt", env={"OMP_NUM_THREADS": str(threads), "PATH": "/usr/bin:/bin"})
     return time.time() - start
 
 
