@@ -31,6 +31,8 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+import mpi_launch  # noqa: E402
 STRONG_CASE = ROOT / "bench" / "dambreak_2d_large.toml"
 
 
@@ -39,16 +41,11 @@ def loadavg():
 
 
 def mpi_env(threads):
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMP_WAIT_POLICY="passive")
-    if os.geteuid() == 0:  # OpenMPI refuses root unless told (docs/cluster.md)
-        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    return env
+    return mpi_launch.mpi_env(threads, OMP_WAIT_POLICY="passive")
 
 
 def mpirun(args, processes):
-    # --bind-to none: OpenMPI binds each process to one core by default, which would put a
-    # process's OpenMP threads on one core.
-    return [args.mpiexec, "--oversubscribe", "--bind-to", "none", "-np", str(processes)]
+    return mpi_launch.mpirun(args.mpiexec, processes, bind_to_none=True)
 
 
 def timed(cmd, env):
@@ -184,7 +181,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--houle", default=str(ROOT / "build" / "houle"))
     ap.add_argument("--pingpong", default=str(ROOT / "build" / "houle_mpi_pingpong"))
-    ap.add_argument("--mpiexec", default="mpirun")
+    mpi_launch.add_mpiexec_option(ap)
     ap.add_argument("--out", default=str(ROOT / "results" / "mpi-scaling"))
     ap.add_argument("--steps", type=int, default=30, help="time steps per run (about)")
     ap.add_argument("--pingpong-repetitions", type=int, default=200)

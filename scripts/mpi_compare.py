@@ -24,6 +24,7 @@ import sys
 import numpy as np
 
 from houle_vtu import pvtu_pieces, read_piece, read_vtu, snapshots  # scripts/ is on sys.path
+from mpi_launch import add_mpiexec_option, mpi_env, mpirun
 
 
 def last_snapshot(out):
@@ -144,7 +145,7 @@ def first_dt(houle, case, sets):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--houle", default="build/houle")
-    ap.add_argument("--mpiexec", default="mpirun")
+    add_mpiexec_option(ap)
     ap.add_argument("--case", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--processes", type=int, nargs="+", default=[1, 2, 3])
@@ -168,7 +169,7 @@ def main():
              "--set", f"output.probe_interval={t_end / 8:.9g}",
              "--set", f"output.gauge_interval={t_end / 8:.9g}",
              "--set", f"output.diagnostics_interval={t_end / 8:.9g}"]
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = mpi_env(1)
 
     def run(tag, prefix):
         out = os.path.join(args.out, tag)
@@ -188,7 +189,7 @@ def main():
     failed = False
     print(f"{args.case}: t_end = {t_end:.4g} s (about {args.steps} steps), {len(ref['id'])} particles")
     for n in args.processes:
-        out = run(f"np{n}", [args.mpiexec, "--oversubscribe", "-np", str(n)])
+        out = run(f"np{n}", mpirun(args.mpiexec, n))
         diffs, problems = compare(serial, out, dx, scale_u, rho0)
         for p in problems:
             print(f"  np {n}: {p}")

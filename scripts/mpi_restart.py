@@ -30,6 +30,7 @@ import time
 import numpy as np
 
 from mpi_compare import compare, first_dt, last_snapshot, by_id
+from mpi_launch import add_mpiexec_option, mpi_env, mpirun
 
 
 def rank_pids(mpirun_pid):
@@ -55,7 +56,7 @@ def rank_pids(mpirun_pid):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--houle", default="build/houle")
-    ap.add_argument("--mpiexec", default="mpirun")
+    add_mpiexec_option(ap)
     ap.add_argument("--case", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--scenario", choices=["restart", "interrupt"], required=True)
@@ -74,11 +75,11 @@ def main():
     sets += ["--set", f"output.interval={every:.9g}", "--set", "output.forces=true"]
     for key in ("probe_interval", "gauge_interval", "diagnostics_interval", "force_interval"):
         sets += ["--set", f"output.{key}={t_end / 8 if args.scenario == 'restart' else every:.9g}"]
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = mpi_env(1)
     shutil.rmtree(args.out, ignore_errors=True)
 
     def command(n, out, t, extra=()):
-        prefix = [] if n == 0 else [args.mpiexec, "--oversubscribe", "-np", str(n)]
+        prefix = [] if n == 0 else mpirun(args.mpiexec, n)
         return prefix + [args.houle, "run", args.case, "--threads", "1", "--out", out] + sets + [
             "--set", f"simulation.t_end={t:.9g}"] + list(extra)
 

@@ -26,10 +26,13 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 import time
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+from houle_run import run_logged  # noqa: E402
+from mpi_launch import add_mpiexec_option, allow_root, mpirun  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 BASE_CASE = ROOT / "cases" / "wave_flume_2d.toml"
@@ -136,16 +139,6 @@ def write_case(lay, path):
                 for i, x in enumerate(lay["gauges"]))
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(head + text + g)
-
-
-def run(cmd, log):
-    with open(log, "w") as fh:
-        fh.write("$ " + " ".join(cmd) + "\n")
-        fh.flush()
-        r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=ROOT)
-    if r.returncode != 0:
-        sys.stderr.write(Path(log).read_text()[-3000:])
-        raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}")
 
 
 def fmt_pct(x):
@@ -412,7 +405,7 @@ def main():
     p.add_argument("--analyze-only", action="store_true", help="re-analyse existing runs")
     p.add_argument("--mpi", type=int, default=0, metavar="N",
                    help="run houle on N processes (mpirun --oversubscribe --bind-to none -np N)")
-    p.add_argument("--mpiexec", default="mpirun")
+    add_mpiexec_option(p)
     p.add_argument("--compare-with", default=None, metavar="DIR",
                    help="compare the table with DIR/summary.json (e.g. the serial quick run's)")
     p.add_argument("--compare-tolerance", type=float, default=5e-3,
@@ -423,8 +416,8 @@ def main():
 
     if args.freqs is None:
         args.freqs = QUICK_FREQS if args.quick else FREQS
-    if args.mpi and os.geteuid() == 0:  # OpenMPI refuses root unless told (docs/cluster.md)
-        os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    if args.mpi:
+        allow_root(os.environ)
     dx = args.dx or (0.025 if args.quick else 0.0125)
     mode = ("quick" if args.quick else "full") + f", dx = {dx} m" + "".join(f", {s}" for s in args.set)
     if args.mpi:
@@ -462,7 +455,7 @@ def main():
         ] + args.set
         cmd = [houle, "run", str(case), "--out", str(run_dir)]
         if args.mpi:
-            cmd = [args.mpiexec, "--oversubscribe", "--bind-to", "none", "-np", str(args.mpi)] + cmd
+            cmd = mpirun(args.mpiexec, args.mpi, bind_to_none=True) + cmd
         if args.threads:
             cmd += ["--threads", str(args.threads)]
         for s in sets:
@@ -474,11 +467,11 @@ def main():
             print(f"[{tag}] L = {lay['L']:.4f} m, flume {lay['x_e']:.3f} m (damping from "
                   f"{lay['x_d']:.3f} m), {len(lay['gauges'])} gauges, t_end = {lay['t_end']} s, "
                   f"dx = {dx} m", flush=True)
-            run(cmd, run_dir / "run.log")
+            run_logged(cmd, run_dir / "run.log")
         t_run = time.time() - t0
         acmd = [houle, "analyze-waves", str(run_dir), "--period", repr(lay["T"]), "--depth",
                 str(DEPTH), "--amplitude", str(AMPLITUDE)]
-        run(acmd, run_dir / "analyze.log")
+        run_logged(acmd, run_dir / "analyze.log")
         print((run_dir / "analyze.log").read_text().split("\n", 1)[1], end="", flush=True)
         a = json.loads((run_dir / "wave-analysis.json").read_text())
         wl, th = a["wavelength"], a["theory"]
