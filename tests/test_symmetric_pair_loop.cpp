@@ -80,6 +80,28 @@ std::vector<double> census(const NeighborView<D>& v, const TruncatedGaussian<D>&
   return c.out;
 }
 
+/// Brute force over all pairs: per entry, the number of the others within the support and the
+/// sum of their indices (what the census must give exactly), and the sum of those counts.
+struct BruteForce {
+  std::vector<double> count, index_sum;
+  std::size_t pairs = 0;
+};
+
+template <int D> BruteForce brute_force(const NeighborView<D>& v, const TruncatedGaussian<D>& w) {
+  BruteForce b;
+  b.count.assign(v.size(), 0.0);
+  b.index_sum.assign(v.size(), 0.0);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    for (std::size_t l = 0; l < v.size(); ++l)
+      if (l != k && norm2(v.pos[k] - v.pos[l]) < w.radius2()) {
+        b.count[k] += 1.0;
+        b.index_sum[k] += static_cast<double>(l);
+      }
+    b.pairs += static_cast<std::size_t>(b.count[k]);
+  }
+  return b;
+}
+
 template <class T> class SymmetricPairLoopTest : public ::testing::Test {};
 TYPED_TEST_SUITE(SymmetricPairLoopTest, Dimensions, DimensionNames);
 
@@ -89,24 +111,17 @@ TYPED_TEST(SymmetricPairLoopTest, EveryPairOnceAndThreadIndependent) {
     const TruncatedGaussian<D> w(eps);
     const NeighborView<D> v = random_view<D>(7, eps);
     const std::vector<double> one = census(v, w, 1), two = census(v, w, 2);
-    std::size_t pairs = 0;
+    const BruteForce b = brute_force(v, w);
     for (std::size_t k = 0; k < v.size(); ++k) {
-      double count = 0.0, index_sum = 0.0;
-      for (std::size_t l = 0; l < v.size(); ++l)
-        if (l != k && norm2(v.pos[k] - v.pos[l]) < w.radius2()) {
-          count += 1.0;
-          index_sum += static_cast<double>(l);
-        }
-      pairs += static_cast<std::size_t>(count);
       // Exact (tolerance 0): integers below 2^53.
-      ASSERT_EQ(one[3 * k], count) << "entry " << k << ", eps " << eps;
-      ASSERT_EQ(one[3 * k + 1], index_sum) << "entry " << k << ", eps " << eps;
+      ASSERT_EQ(one[3 * k], b.count[k]) << "entry " << k << ", eps " << eps;
+      ASSERT_EQ(one[3 * k + 1], b.index_sum[k]) << "entry " << k << ", eps " << eps;
       for (int m = 0; m < 3; ++m)
         ASSERT_EQ(one[3 * k + static_cast<std::size_t>(m)],
                   two[3 * k + static_cast<std::size_t>(m)])
             << "entry " << k << ": 1 vs 2 threads";
     }
-    EXPECT_GT(pairs, 3 * v.size()); // not vacuous: several to 100 neighbours per entry
+    EXPECT_GT(b.pairs, 3 * v.size()); // not vacuous: several to 100 neighbours per entry
   }
 }
 
@@ -132,19 +147,12 @@ TYPED_TEST(SymmetricPairLoopTest, LatticeAtTheSearchRadius) {
   NeighborView<D> v;
   v.build(p, GhostSet<D>{}, TaitEos(1000.0, 20.0), w.radius());
   const std::vector<double> one = census(v, w, 1);
-  std::size_t pairs = 0;
+  const BruteForce b = brute_force(v, w);
   for (std::size_t k = 0; k < v.size(); ++k) {
-    double count = 0.0, index_sum = 0.0;
-    for (std::size_t l = 0; l < v.size(); ++l)
-      if (l != k && norm2(v.pos[k] - v.pos[l]) < w.radius2()) {
-        count += 1.0;
-        index_sum += static_cast<double>(l);
-      }
-    pairs += static_cast<std::size_t>(count);
-    ASSERT_EQ(one[3 * k], count) << "entry " << k;
-    ASSERT_EQ(one[3 * k + 1], index_sum) << "entry " << k;
+    ASSERT_EQ(one[3 * k], b.count[k]) << "entry " << k;
+    ASSERT_EQ(one[3 * k + 1], b.index_sum[k]) << "entry " << k;
   }
-  EXPECT_GT(pairs, 20 * v.size()); // not vacuous: about 45 (2D) and 250 (3D) neighbours inside
+  EXPECT_GT(b.pairs, 20 * v.size()); // not vacuous: about 45 (2D) and 250 (3D) neighbours inside
 }
 
 } // namespace
