@@ -13,18 +13,11 @@
 #include <vector>
 
 #include "io/case_file.hpp"
+#include "set_lines.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  std::vector<std::string> overrides;
-  static constexpr std::string_view kSet = "#--set ";
-  for (std::size_t at = 0; at < text.size();) {
-    std::size_t end = text.find('\n', at);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(at, end - at);
-    if (line.substr(0, kSet.size()) == kSet) overrides.emplace_back(line.substr(kSet.size()));
-    at = end + 1;
-  }
+  const std::vector<std::string> overrides = houle::fuzz::set_lines(text);
   houle::CaseConfig config;
   try {
     config = houle::parse_case(text, "fuzz.toml", overrides);

@@ -9,25 +9,13 @@
 #include <string_view>
 #include <vector>
 
+#include "../fuzz/set_lines.hpp"
 #include "io/case_file.hpp"
 #include "temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> overrides_of(std::string_view text) {
-  std::vector<std::string> out;
-  static constexpr std::string_view kSet = "#--set ";
-  for (std::size_t at = 0; at < text.size();) {
-    std::size_t end = text.find('\n', at);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(at, end - at);
-    if (line.substr(0, kSet.size()) == kSet) out.emplace_back(line.substr(kSet.size()));
-    at = end + 1;
-  }
-  return out;
-}
 
 TEST(CaseFileRegressions, EveryKeptInputIsACleanErrorOrARoundTrippingCase) {
   const fs::path dir = fs::path(HOULE_SOURCE_DIR) / "tests" / "case-file-regressions";
@@ -37,7 +25,7 @@ TEST(CaseFileRegressions, EveryKeptInputIsACleanErrorOrARoundTrippingCase) {
     const std::string text = houle::test::read_all(e.path());
     ++files;
     try {
-      const houle::CaseConfig c = houle::parse_case(text, name, overrides_of(text));
+      const houle::CaseConfig c = houle::parse_case(text, name, houle::fuzz::set_lines(text));
       EXPECT_NO_THROW(houle::parse_case(houle::to_toml(c), name + " (to_toml)")) << name;
     } catch (const houle::CaseError& err) {
       EXPECT_NE(std::string(err.what()).find(name), std::string::npos) << err.what();
