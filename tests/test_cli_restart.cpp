@@ -185,7 +185,12 @@ TEST(CliRestart, SecondSigintQuitsAtOnceAndLeavesEarlierFilesWhole) {
            "--threads", "1", "--out", out.string(), "--set", "simulation.dx=0.0025"},
           log);
   ASSERT_TRUE(h.started());
-  ASSERT_TRUE(wait_until(h, [&] { return fs::exists(out / "particles_000000.vtu"); }));
+  // The first snapshot is in the collection: the .vtu is written before the .pvd names it, so
+  // waiting for the .vtu alone would let the second interrupt fall between the two.
+  ASSERT_TRUE(wait_until(h, [&] {
+    return fs::exists(out / "particles.pvd") &&
+           contains(test::read_all(out / "particles.pvd"), "particles_000000.vtu");
+  }));
   h.signal(SIGINT);
   ASSERT_TRUE(wait_until(h, [&] { return contains(test::read_all(log), "interrupt:"); }));
   h.signal(SIGINT);

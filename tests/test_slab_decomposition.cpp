@@ -2,6 +2,7 @@
 // the geometry every parallel run relies on, checked without mpirun.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -99,4 +100,34 @@ TEST(SlabDecomposition, ParticlesSurviveTheirPacking) {
   EXPECT_EQ(q.vel[1][0], 1e-17);
   EXPECT_EQ(q.rho[1], 1000.0625);
   EXPECT_EQ(q.mass[0], 0.2);
+}
+
+TEST(SlabDecomposition, PeersAreSymmetricAndHoldEveryHaloTarget) {
+  // Slabs of very different widths, an empty one (two equal bounds) and some thinner than the
+  // halo width: the peers of p must be exactly the q that have p as a peer, and every process a
+  // particle of p is sent to in the halo must be a peer of p.
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> b{-inf, 0.0, 0.05, 0.05, 0.12, 1.0, inf};
+  const double width = 0.1;
+  const int N = static_cast<int>(b.size()) - 1;
+  for (int p = 0; p < N; ++p) {
+    const auto peers = hp::slab_peers(b, width, p);
+    const std::set<int> mine(peers.begin(), peers.end());
+    EXPECT_EQ(mine.count(p), 0u);
+    for (int q = 0; q < N; ++q) {
+      const auto theirs = hp::slab_peers(b, width, q);
+      const bool p_in_q = std::find(theirs.begin(), theirs.end(), p) != theirs.end();
+      EXPECT_EQ(mine.count(q) == 1, p_in_q) << "p " << p << " q " << q;
+    }
+    // Positions across slab p (finite part), every halo target a peer.
+    const double lo = std::max(b[static_cast<std::size_t>(p)], -1.0);
+    const double hi = std::min(b[static_cast<std::size_t>(p) + 1], 2.0);
+    for (double x = lo; x < hi; x += 0.001)
+      hp::for_each_halo_target(
+          b, x, width, p, [&](int q) { EXPECT_EQ(mine.count(q), 1u) << "p " << p << " q " << q; });
+  }
+  // Far apart slabs are not peers: slab 0 (x < 0) and slab 5 (x >= 1).
+  const auto first = hp::slab_peers(b, width, 0);
+  EXPECT_EQ(std::count(first.begin(), first.end(), 5), 0);
+  EXPECT_EQ(std::count(first.begin(), first.end(), 4), 0); // [0.12, 1) starts 0.12 from x = 0
 }

@@ -149,6 +149,41 @@ Communicator::all_to_all(const std::vector<std::vector<std::byte>>& send) const 
 #endif
 }
 
+std::vector<std::vector<std::byte>>
+Communicator::exchange_with([[maybe_unused]] std::span<const int> peers,
+                            const std::vector<std::vector<std::byte>>& send) const {
+  if (send.size() != static_cast<std::size_t>(size_))
+    throw std::invalid_argument("exchange_with: one buffer per process is needed");
+  if (size_ == 1) return send;
+#ifdef HOULE_HAVE_MPI
+  // Sizes first, then the bytes; the two tags keep a pair's messages apart.
+  constexpr int kSizeTag = 7301, kDataTag = 7302;
+  const std::size_t m = peers.size();
+  std::vector<std::uint64_t> out_size(m), in_size(m);
+  std::vector<MPI_Request> req(2 * m);
+  for (std::size_t k = 0; k < m; ++k) {
+    MPI_Irecv(&in_size[k], 1, MPI_UINT64_T, peers[k], kSizeTag, MPI_COMM_WORLD, &req[k]);
+    out_size[k] = send[static_cast<std::size_t>(peers[k])].size();
+    MPI_Isend(&out_size[k], 1, MPI_UINT64_T, peers[k], kSizeTag, MPI_COMM_WORLD, &req[m + k]);
+  }
+  MPI_Waitall(checked_int(req.size()), req.data(), MPI_STATUSES_IGNORE);
+  std::vector<std::vector<std::byte>> received(static_cast<std::size_t>(size_));
+  for (std::size_t k = 0; k < m; ++k) {
+    auto& in = received[static_cast<std::size_t>(peers[k])];
+    in.resize(in_size[k]);
+    MPI_Irecv(in.data(), checked_int(in.size()), MPI_BYTE, peers[k], kDataTag, MPI_COMM_WORLD,
+              &req[k]);
+    const auto& out = send[static_cast<std::size_t>(peers[k])];
+    MPI_Isend(out.data(), checked_int(out.size()), MPI_BYTE, peers[k], kDataTag, MPI_COMM_WORLD,
+              &req[m + k]);
+  }
+  MPI_Waitall(checked_int(req.size()), req.data(), MPI_STATUSES_IGNORE);
+  return received;
+#else
+  return send;
+#endif
+}
+
 std::vector<std::byte> Communicator::gather_to_root(std::span<const std::byte> mine) const {
   if (size_ == 1) return {mine.begin(), mine.end()};
 #ifdef HOULE_HAVE_MPI

@@ -34,6 +34,13 @@ public:
   std::vector<std::vector<std::byte>>
   all_to_all(const std::vector<std::vector<std::byte>>& send) const;
 
+  /// The same exchange with `peers` only (processes other than this one, in any order): point-
+  /// to-point messages, so its cost grows with the number of peers, not of processes. The
+  /// relation must be symmetric (q lists this process when this process lists q) and send[q]
+  /// empty for every q that is not a peer; received[q] is empty for those.
+  std::vector<std::vector<std::byte>>
+  exchange_with(std::span<const int> peers, const std::vector<std::vector<std::byte>>& send) const;
+
   /// Concatenation of every process's bytes, in rank order, on the root only (empty elsewhere).
   std::vector<std::byte> gather_to_root(std::span<const std::byte> mine) const;
 

@@ -64,6 +64,20 @@ inline int slab_owner(const std::vector<double>& bounds, double x) {
   return static_cast<int>(it - (bounds.begin() + 1));
 }
 
+/// The processes other than `self` whose slab comes within `width` of slab `self` (ends
+/// included): the only ones that exchange halo particles with it (for_each_halo_target finds
+/// its targets among them), and those its particles reach by migrating less than `width`. The
+/// relation is symmetric, as point-to-point exchanges need. Empty slabs are handled.
+inline std::vector<int> slab_peers(const std::vector<double>& bounds, double width, int self) {
+  std::vector<int> peers;
+  const auto s = static_cast<std::size_t>(self);
+  const double lo = bounds[s], hi = bounds[s + 1];
+  for (std::size_t q = 0; q + 1 < bounds.size(); ++q)
+    if (q != s && bounds[q] <= hi + width && bounds[q + 1] >= lo - width)
+      peers.push_back(static_cast<int>(q));
+  return peers;
+}
+
 /// Calls f(q) for every process q other than `self` whose slab extended by `width` on both
 /// sides contains x: the processes that need a particle at x in their halo. Slabs thinner than
 /// the width (or empty) are handled: the search is not limited to the next neighbours.

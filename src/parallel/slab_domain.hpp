@@ -62,7 +62,7 @@ template <int D> void append_particles(ParticleSet<D>& dst, const ParticleSet<D>
 struct Traffic {
   std::uint64_t halo_exchanges = 0, halo_particles = 0, halo_bytes = 0;
   std::uint64_t migrations = 0, migrated_particles = 0, migration_bytes = 0;
-  /// Wall time inside the all-to-all calls: the transfer, and the wait for the slowest process.
+  /// Wall time inside the exchanges: the transfer, and the wait for the slowest process.
   double exchange_seconds = 0.0;
 };
 
@@ -93,7 +93,7 @@ public:
   SlabDomain(const Communicator& comm, int axis, std::vector<double> bounds, double halo_width,
              RebalanceOptions rebalance = {})
       : comm_(comm), axis_(axis), bounds_(std::move(bounds)), width_(halo_width),
-        rebalance_(rebalance) {}
+        rebalance_(rebalance), peers_(slab_peers(bounds_, width_, comm_.rank())) {}
 
   const Communicator& comm() const { return comm_; }
   int axis() const { return axis_; }
@@ -112,7 +112,12 @@ public:
 
   /// Replaces the slab bounds (N + 1 values, the same on every process): a restart that keeps
   /// the checkpoint's decomposition. The caller moves the particles (migrate, keep_owned).
-  void set_bounds(std::vector<double> b) { bounds_ = std::move(b); }
+  void set_bounds(std::vector<double> b) {
+    bounds_ = std::move(b);
+    peers_ = slab_peers(bounds_, width_, comm_.rank());
+  }
+  /// The processes this one exchanges halo particles with (slab_peers).
+  const std::vector<int>& peers() const { return peers_; }
 
   /// After step `step`, in which this process evaluated `pairs` pair interactions: every
   /// `interval` steps the processes compare their costs (pairs + particles); when
@@ -159,7 +164,7 @@ public:
     comm_.sum(std::span<std::uint64_t>(h.weight));
     std::vector<double> b = balanced_bounds(h, comm_.size());
     if (b == bounds_) return false;
-    bounds_ = std::move(b);
+    set_bounds(std::move(b));
     const std::vector<double> expected = slab_costs(h, bounds_);
     balance_.pending_before = now;
     balance_.pending_expected = imbalance<double>(expected);
@@ -170,14 +175,14 @@ public:
   }
 
   /// Exchanges the halo: every owned particle goes to each process whose extended slab
-  /// contains it.
+  /// contains it. Only the peers (slabs within the halo width) exchange, point to point.
   void exchange_halo(const ParticleSet<D>& owned) {
     std::vector<std::vector<std::byte>> send(static_cast<std::size_t>(comm_.size()));
     for (std::size_t i = 0; i < owned.size(); ++i)
       for_each_halo_target(bounds_, owned.pos[i][axis_], width_, comm_.rank(), [&](int q) {
         append_record(send[static_cast<std::size_t>(q)], owned, i);
       });
-    const auto received = timed_all_to_all(send, traffic_.halo_bytes);
+    const auto received = timed_exchange(send, traffic_.halo_bytes, false);
     ++traffic_.halo_exchanges;
     traffic_.halo_particles = traffic_.halo_bytes / sizeof(ParticleRecord<D>);
     halo_.resize(0);
@@ -186,7 +191,10 @@ public:
   }
 
   /// Sends the particles that left this slab to their new owners and appends those received.
-  /// Returns the number of particles that left.
+  /// Returns the number of particles that left. A particle moves much less than the halo width
+  /// in a step, so its new owner is a peer and the exchange is point to point; when any process
+  /// has a particle for a farther one (after a rebalance, which moves the bounds), all take part
+  /// in one all-to-all.
   std::size_t migrate(ParticleSet<D>& owned) {
     std::vector<std::vector<std::byte>> send(static_cast<std::size_t>(comm_.size()));
     std::vector<std::uint32_t> keep;
@@ -198,8 +206,13 @@ public:
       else
         append_record(send[static_cast<std::size_t>(q)], owned, i);
     }
+    bool far = false;
+    for (std::size_t q = 0; q < send.size(); ++q)
+      if (!send[q].empty() &&
+          std::find(peers_.begin(), peers_.end(), static_cast<int>(q)) == peers_.end())
+        far = true;
     const std::size_t left = owned.size() - keep.size();
-    const auto received = timed_all_to_all(send, traffic_.migration_bytes);
+    const auto received = timed_exchange(send, traffic_.migration_bytes, comm_.any(far));
     ++traffic_.migrations;
     traffic_.migrated_particles += left;
     if (left > 0) {
@@ -239,13 +252,15 @@ public:
   static constexpr std::uint32_t kNoSource = 0xffffffffu;
 
 private:
-  /// comm_.all_to_all, its bytes sent added to `bytes` and its time to the traffic.
+  /// The exchange of `send` with the peers (or with every process: `everyone`), its bytes sent
+  /// added to `bytes` and its time to the traffic.
   std::vector<std::vector<std::byte>>
-  timed_all_to_all(const std::vector<std::vector<std::byte>>& send, std::uint64_t& bytes) {
+  timed_exchange(const std::vector<std::vector<std::byte>>& send, std::uint64_t& bytes,
+                 bool everyone) {
     for (const auto& b : send)
       bytes += b.size();
     const auto t0 = std::chrono::steady_clock::now();
-    auto received = comm_.all_to_all(send);
+    auto received = everyone ? comm_.all_to_all(send) : comm_.exchange_with(peers_, send);
     traffic_.exchange_seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return received;
@@ -257,6 +272,7 @@ private:
   double width_;
   RebalanceOptions rebalance_;
   BalanceStats balance_;
+  std::vector<int> peers_;
   ParticleSet<D> halo_;
   GhostSet<D> halo_ghosts_;
   Traffic traffic_;
