@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include "cli_run.hpp"
+#include "waves/sech2.hpp"
 #include "waves/solitary.hpp"
 
 namespace {
@@ -19,13 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using Result = houle::test::CliResult;
+using houle::waves::sech2;
 Result run(const std::string& args) {
   return houle::test::houle_cli(args);
-}
-
-double sech2(double x) {
-  const double c = std::cosh(x);
-  return 1.0 / (c * c);
 }
 
 TEST(CliSolitary, AnalyzeSolitaryReadsTheRunAndFindsCelerityAndRunup) {

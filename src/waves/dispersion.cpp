@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "waves/sech2.hpp"
+
 namespace houle::waves {
 
 namespace {
@@ -23,11 +25,6 @@ void require_positive_finite(double v, const char* what) {
 }
 
 // sech^2 x without overflow: cosh overflows to inf for x > ~710 and 1/inf^2 is 0, as wanted.
-double sech2(double x) {
-  const double c = std::cosh(x);
-  return 1.0 / (c * c);
-}
-
 // Left side of the third-order relation in the variable x = kh, divided by g/h:
 // P(x) = x tanh x (1 + alpha^2 x^2 F(x)), alpha = a/h (scheme.md 5). Also returns P'(x).
 struct PValue {

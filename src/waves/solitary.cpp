@@ -1,5 +1,6 @@
 #include "waves/solitary.hpp"
 
+#include "waves/sech2.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,11 +13,6 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // Half-duration constant of Goring's paddle motion, T = 2 (3.80 + A/h) / (kappa c) (scheme.md 6).
 constexpr double kGoringTail = 3.80;
-
-double sech2(double x) {
-  const double c = std::cosh(x); // inf beyond |x| ~ 710, giving 0
-  return 1.0 / (c * c);
-}
 
 // Logistic form of (1 + tanh y) / 2 = 1 / (1 + e^{-2y}): keeps full relative precision in the far
 // tail, where 1 + tanh y cancels to 0 for y < -19.

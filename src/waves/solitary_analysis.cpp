@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include "waves/sech2.hpp"
 #include "waves/solitary.hpp"
 
 namespace houle::waves {
@@ -15,11 +16,6 @@ namespace houle::waves {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double sech2(double x) {
-  const double c = std::cosh(x);
-  return 1.0 / (c * c);
-}
 
 double number_at(const toml::node* n, std::size_t i) {
   if (!n) return kNoValue;
