@@ -143,6 +143,9 @@ public:
     auto sample = [this](double t, const NeighborView<D>& v) { sample_series(t, v); };
     bool interrupted = false;
     try {
+      // The initial state: t = 0 is the first instant of the schedule (a restart has written
+      // every snapshot due up to its checkpoint, so nothing is due here).
+      if (field_.due(solver_.time())) write_snapshot();
       while (solver_.time() < t_end) {
         // parallel: a signal reaches one process or all; they stop at the same step boundary.
         if (parallel::Communicator::world().any(opt_.stop_requested && opt_.stop_requested())) {
