@@ -120,6 +120,13 @@ if(HOULE_BUILD_TESTS)
     houle_mpi_test(tests/mpi/shaken_tank_2d)
     houle_mpi_test(tests/mpi/moving_block_2d --steps 60 --expect-migration)
     houle_mpi_test(tests/mpi/piston_block_2d --steps 320 --expect-migration --expect-empty-slab)
+    # Processes that own no particle from t = 0: a column two particles wide on 3 processes
+    # (the middle slab has no width), one particle wide (the root starts empty on 2 and 3).
+    houle_mpi_test(tests/mpi/narrow_column_2d --steps 100 --expect-empty-start)
+    houle_mpi_test(tests/mpi/water_sheet_2d --steps 100 --expect-migration --expect-empty-start)
+    # 3D, coarse: a dam break (1000 particles) with the wall forces, a sliding block (migration).
+    houle_mpi_test(cases/dam_break_3d --set simulation.dx=0.02 --set output.forces=true)
+    houle_mpi_test(tests/mpi/moving_block_3d --steps 60 --expect-migration)
     # Checkpoints written and read on other numbers of processes, and interrupts.
     function(houle_mpi_restart_test scenario case)
       get_filename_component(name ${case} NAME)
@@ -133,6 +140,8 @@ if(HOULE_BUILD_TESTS)
     endfunction()
     houle_mpi_restart_test(restart cases/dam_break_2d)
     houle_mpi_restart_test(interrupt cases/dam_break_2d --steps 300 --set simulation.dx=0.015)
+    # 3D: checkpointed on 2 processes, continued on 3, on 1 and on 2 (coarse: 1000 particles).
+    houle_mpi_restart_test(restart cases/dam_break_3d --set simulation.dx=0.02 --pairs 2:3 2:1 2:2)
   endif()
 endif()
 

@@ -132,7 +132,8 @@ def slab_bounds(x0, n):
         if 0 < k < len(x0) and x0[k - 1] == x0[k]:
             lo, hi = np.searchsorted(x0, x0[k], "left"), np.searchsorted(x0, x0[k], "right")
             k = lo if k - lo <= hi - k else hi
-        bounds.append(x0[0] if k == 0 else np.inf if k >= len(x0) else 0.5 * (x0[k - 1] + x0[k]))
+        bounds.append(x0[0] if k == 0 else np.nextafter(x0[-1], np.inf) if k >= len(x0)
+                      else 0.5 * (x0[k - 1] + x0[k]))
     return bounds
 
 
@@ -157,6 +158,8 @@ def main():
                     help="fail unless some particle ends in another slab than it started in")
     ap.add_argument("--expect-empty-slab", action="store_true",
                     help="fail unless a slab of the largest number of processes ends empty")
+    ap.add_argument("--expect-empty-start", action="store_true",
+                    help="fail unless a process of the largest number owns no particle at t = 0")
     args = ap.parse_args()
     sets = []
     for s in args.sets:
@@ -217,6 +220,14 @@ def main():
         if args.expect_migration and n > 1 and moved == 0:
             print(f"  np {n}: no particle crossed a slab boundary, the test does not test migration")
             failed = True
+        if args.expect_empty_start and n == max(args.processes) and n > 1:
+            # The pieces of the first snapshot: one per process, as it owned them at t = 0.
+            start = [len(read_piece(q)["id"]) for q in pvtu_pieces(snapshots(out)[0][1])]
+            print(f"  np {n}: particles per process at t = 0: {start}")
+            if min(start) > 0:
+                print(f"  np {n}: every process starts with particles, the test does not test "
+                      f"a process empty from the start")
+                failed = True
         if args.expect_empty_slab and n == max(args.processes) and not empty:
             print(f"  np {n}: no slab ended empty, the test does not test an empty process")
             failed = True

@@ -4,10 +4,11 @@ particle by particle (by id) and series by series (scripts/mpi_compare.py; docs/
 Exits 1 when a difference passes its tolerance.
 
 --scenario restart: a run to t_end / 2 on N1 processes writes its final checkpoint, a run on N2
-processes continues it to t_end (--resume, or --restart FILE into another folder), for
-(N1, N2) = (1, 2), (3, 2), (2, 1): a serial checkpoint on several processes, and back. The result
-must be the serial run's to --tolerance; a continuation on the same number of processes (2, 2)
-must be the uninterrupted 2-process run bit for bit. A corrupted checkpoint must be refused on 3
+processes continues it to t_end (--resume, or --restart FILE into another folder when N1 and N2
+are both above 1 and differ), for the --pairs N1:N2, by default (1, 2), (3, 2), (2, 1): a serial
+checkpoint on several processes, and back. The result must be the serial run's to --tolerance; a
+continuation on the same number of processes (default (2, 2)) must be the uninterrupted run on
+that number bit for bit. A corrupted checkpoint (one of the last pair's) must be refused on 3
 processes with exit code 2, before anything is written.
 
 --scenario interrupt: a run on 3 processes gets SIGTERM on one process (rank 1) while it runs;
@@ -63,6 +64,10 @@ def main():
     ap.add_argument("--tolerance", type=float, default=1e-9,
                     help="largest difference allowed from the serial run (as mpi_compare.py)")
     ap.add_argument("--set", dest="sets", action="append", default=[])
+    ap.add_argument("--pairs", nargs="+", default=["1:2", "3:2", "2:1", "2:2"], metavar="N1:N2",
+                    help="restart scenario: checkpoint on N1 processes, continue on N2 (1: "
+                         "serial, without mpirun); N1 = N2 is compared with the uninterrupted "
+                         "run on N1 bit for bit")
     args = ap.parse_args()
     sets = []
     for s in args.sets:
@@ -121,25 +126,28 @@ def main():
 
     if args.scenario == "restart":
         t_mid = t_end / 2
-        uninterrupted2 = run(2, "np2", t_end)
-        for first, then in ((0, 2), (3, 2), (2, 1), (2, 2)):
+        pairs = [tuple(int(n) for n in p.split(":")) for p in args.pairs]
+        # The uninterrupted run on N processes for each pair (N, N): the bit-for-bit reference.
+        uninterrupted = {a: run(a, f"np{a}", t_end) for a, b in pairs if a == b and a > 1}
+        for first, then in ((0 if a == 1 else a, b) for a, b in pairs):
             tag = f"from{max(first, 1)}to{max(then, 1)}"
             out = run(first, tag, t_mid)
-            if (first, then) == (3, 2):
+            if first > 1 and then > 1 and first != then:
                 # --restart FILE into another folder: the series continue there.
                 last = sorted(os.listdir(os.path.join(out, "checkpoints")))[-1]
                 out = run(then, tag + "-elsewhere", t_end,
                           ["--restart", os.path.join(out, "checkpoints", last)])
             else:
                 run(then if then > 1 else 0, tag, t_end, ["--resume"])
-            if (first, then) == (2, 2):
-                check(f"checkpoint on 2, restart on 2 vs uninterrupted 2 (bit for bit)", out,
-                      uninterrupted2, 0.0, then)
+            if first == then:
+                check(f"checkpoint on {then}, restart on {then} vs uninterrupted {then} "
+                      f"(bit for bit)", out, uninterrupted[then], 0.0, then)
             else:
                 check(f"checkpoint on {max(first, 1)}, restart on {then} vs serial", out, serial,
                       args.tolerance, then)
         # A corrupted checkpoint is refused by every process: exit code 2, nothing written.
-        checkpoints = os.path.join(args.out, "from2to2", "checkpoints")
+        a, b = pairs[-1]
+        checkpoints = os.path.join(args.out, f"from{a}to{b}", "checkpoints")
         damaged = os.path.join(args.out, "damaged.houle")
         data = bytearray(open(os.path.join(checkpoints, sorted(os.listdir(checkpoints))[0]),
                               "rb").read())
