@@ -112,7 +112,7 @@ if(HOULE_BUILD_TESTS)
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-compare/${name} --processes 1 2 3 ${ARGN})
-      set_tests_properties(mpi.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+      set_tests_properties(mpi.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS mpi
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
     endfunction()
     houle_mpi_test(cases/hydrostatic_tank_2d)
@@ -135,13 +135,23 @@ if(HOULE_BUILD_TESTS)
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-${scenario}/${name} --scenario ${scenario} ${ARGN})
-      set_tests_properties(mpi.${scenario}.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+      set_tests_properties(mpi.${scenario}.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS mpi
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
     endfunction()
     houle_mpi_restart_test(restart cases/dam_break_2d)
     houle_mpi_restart_test(interrupt cases/dam_break_2d --steps 300 --set simulation.dx=0.015)
     # 3D: checkpointed on 2 processes, continued on 3, on 1 and on 2 (coarse: 1000 particles).
     houle_mpi_restart_test(restart cases/dam_break_3d --set simulation.dx=0.02 --pairs 2:3 2:1 2:2)
+    # The quick wave-flume validation on 2 processes (about 13 000 steps): its table against that
+    # of the serial validation.wave_flume_quick (the fixture), every figure to 5e-3 relative.
+    set_tests_properties(validation.wave_flume_quick PROPERTIES FIXTURES_SETUP wave_flume_quick)
+    add_test(NAME validation.wave_flume_quick_mpi2
+      COMMAND $<TARGET_FILE:houle> validate wave-flume --quick --threads 1 --mpi 2
+        --mpiexec ${MPIEXEC_EXECUTABLE} --out ${CMAKE_BINARY_DIR}/validation/wave-flume-quick-np2
+        --compare-with ${CMAKE_BINARY_DIR}/validation/wave-flume-quick)
+    set_tests_properties(validation.wave_flume_quick_mpi2 PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE
+      FIXTURES_REQUIRED wave_flume_quick LABELS "mpi;validation"
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
   endif()
 endif()
 

@@ -46,8 +46,9 @@ validate-wave-flume: build
 	/usr/bin/python3 validation/wave_flume.py --houle $(HOULE) $(WAVE_FLUME_ARGS)
 
 # The quick wave-flume validation on 2 processes against the serial one (docs/cluster.md): the
-# same table to 5e-3 relative. About 6 min of 2 idle cores; not in make test (2 processes that
-# exchange a halo at every stage crawl on a loaded machine: 12 min at a load of 8).
+# same table to 5e-3 relative, as the ctest validation.wave_flume_quick_mpi2. About 2 min of 2
+# idle cores (2 processes that exchange a halo at every stage crawl on a loaded machine: 13 min at
+# a load of 9).
 .PHONY: validate-wave-flume-mpi
 validate-wave-flume-mpi: build
 	/usr/bin/python3 validation/wave_flume.py --quick --threads 1 --houle $(HOULE) \

@@ -94,9 +94,6 @@ template <int D> void describe_case(const houle::CaseConfig& c) {
 } // namespace
 
 int main(int argc, char** argv) {
-  // parallel: MPI start-up under mpirun (docs/cluster.md); nothing in a serial build.
-  const houle::parallel::Environment mpi(argc, argv);
-  const auto& world = houle::parallel::Communicator::world();
   CLI::App app{"houle: weakly compressible SPH for free-surface flows and wave impacts.\n"
                "Run `houle run CASE.toml` to simulate a case, `houle check CASE.toml` to validate one."};
   app.set_version_flag("--version", std::string("houle ") + houle::kVersion + " (" +
@@ -136,10 +133,15 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
+  // `houle validate` becomes its driver, which may start mpirun: MPI must not be started here,
+  // or that mpirun inherits this process's MPI environment (a singleton's) and fails.
+  if (const auto code = validate()) return *code;
+  // parallel: MPI start-up under mpirun (docs/cluster.md); nothing in a serial build.
+  const houle::parallel::Environment mpi(argc, argv);
+  const auto& world = houle::parallel::Communicator::world();
   if (const auto code = analyze_waves()) return *code;
   if (const auto code = render()) return *code;
   if (const auto code = analyze_solitary()) return *code;
-  if (const auto code = validate()) return *code;
   if (threads > 0) omp_set_num_threads(threads);
 
   houle::CaseConfig config;
