@@ -143,7 +143,8 @@ def slab_bounds(x0, n):
         if 0 < k < len(x0) and x0[k - 1] == x0[k]:
             lo, hi = np.searchsorted(x0, x0[k], "left"), np.searchsorted(x0, x0[k], "right")
             k = lo if k - lo <= hi - k else hi
-        bounds.append(x0[0] if k == 0 else np.inf if k >= len(x0) else 0.5 * (x0[k - 1] + x0[k]))
+        bounds.append(x0[0] if k == 0 else np.nextafter(x0[-1], np.inf) if k >= len(x0)
+                      else 0.5 * (x0[k - 1] + x0[k]))
     return bounds
 
 
@@ -173,6 +174,8 @@ def main():
     ap.add_argument("--expect-balance-gain", action="store_true",
                     help="fail unless, on several processes, the imbalance measured after the "
                          "last rebalance is below the one that triggered it")
+    ap.add_argument("--expect-empty-start", action="store_true",
+                    help="fail unless a process of the largest number owns no particle at t = 0")
     args = ap.parse_args()
     sets = []
     for s in args.sets:
@@ -256,6 +259,14 @@ def main():
                 failed = True
             elif not d["rebalance_effect"]["measured"] < d["rebalance_effect"]["imbalance_before"]:
                 print(f"  np {n}: FAIL: rebalancing did not lower the imbalance")
+                failed = True
+        if args.expect_empty_start and n == max(args.processes) and n > 1:
+            # The pieces of the first snapshot: one per process, as it owned them at t = 0.
+            start = [len(read_piece(q)["id"]) for q in pvtu_pieces(snapshots(out)[0][1])]
+            print(f"  np {n}: particles per process at t = 0: {start}")
+            if min(start) > 0:
+                print(f"  np {n}: every process starts with particles, the test does not test "
+                      f"a process empty from the start")
                 failed = True
         if args.expect_empty_slab and n == max(args.processes) and not empty:
             print(f"  np {n}: no slab ended empty, the test does not test an empty process")
