@@ -138,9 +138,11 @@ if(HOULE_BUILD_TESTS)
     # (the middle slab has no width), one particle wide (the root starts empty on 2 and 3).
     houle_mpi_test(tests/mpi/narrow_column_2d --steps 100 --expect-empty-start)
     houle_mpi_test(tests/mpi/water_sheet_2d --steps 100 --expect-migration --expect-empty-start)
-    # 3D, coarse: a dam break (1000 particles) with the wall forces, a sliding block (migration).
+    # 3D, coarse: a dam break (1000 particles) with the wall forces, a sliding block (migration
+    # across fixed bounds).
     houle_mpi_test(cases/dam_break_3d --set simulation.dx=0.02 --set output.forces=true)
-    houle_mpi_test(tests/mpi/moving_block_3d --steps 60 --expect-migration)
+    houle_mpi_test(tests/mpi/moving_block_3d --steps 60 --expect-migration
+      --set parallel.rebalance_interval=0)
     # Checkpoints written and read on other numbers of processes, and interrupts.
     function(houle_mpi_restart_test scenario case)
       get_filename_component(name ${case} NAME)
