@@ -118,7 +118,7 @@ template <class V> constexpr double elem(const V&) {
 ///   drhodt, and the RK start state pos0, vel0, rho0, allocated by the first step()): per fluid
 ///   particle;
 ///   GhostSet fields (pos, vel, rho, mass, source): per ghost;
-///   NeighborView arrays (pos, vel, rho, vol, source, and the pair loop's per-entry sums
+///   NeighborView arrays (x, u, rho, vol, source, and the pair loop's per-entry sums
 ///   pair_sums; the cell grid keeps no per-point array once the view is built): per view entry
 ///   (fluid + ghost);
 ///   the cell grid's per-cell arrays (start, fill): per cell.
@@ -133,7 +133,7 @@ template <int D> double bytes_per_particle(const Solver<D>& s) {
                            3 * elem(s.acceleration()) + 2 * elem(s.density_rate());
   const double per_ghost = 2 * sizeof(Vec<D>) + 2 * sizeof(double) + sizeof(std::uint32_t);
   const double per_entry =
-      2 * elem(v.pos) + elem(v.rho) + elem(v.vol) + elem(v.source) +
+      2.0 * D * sizeof(double) + elem(v.rho) + elem(v.vol) + elem(v.source) +
       static_cast<double>(v.grid.order().size()) / static_cast<double>(v.size()) *
           sizeof(std::uint32_t) +
       static_cast<double>(v.pair_sums.size()) / static_cast<double>(v.size()) * sizeof(double);
@@ -176,7 +176,7 @@ template <int D> void build_view(benchmark::State& state) {
   Solver<D>& s = block<D>();
   s.build_view(0.0);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(s.build_view(0.0).pos.data());
+    benchmark::DoNotOptimize(s.build_view(0.0).x[0].data());
     benchmark::ClobberMemory();
   }
   const double nf = static_cast<double>(s.particles().size());

@@ -239,7 +239,7 @@ TYPED_TEST(CellGridTest, NeighborViewQueryMatchesBruteForce) {
     std::vector<double> found;
     v.for_each_near(q, radius * radius, [&](std::uint32_t l, const Vec<D>& d, double r2) {
       EXPECT_EQ(r2, norm2(d));
-      EXPECT_TRUE(d == q - v.pos[l]);
+      EXPECT_TRUE(d == q - v.position(l));
       found.push_back(v.rho[l]); // rho identifies the entry (all distinct)
     });
     std::vector<double> expected;
@@ -258,7 +258,7 @@ TYPED_TEST(CellGridTest, NeighborViewQueryMatchesBruteForce) {
       EXPECT_EQ(v.rho[k], g.rho[v.ghost_index(k)]);
     } else {
       EXPECT_EQ(v.rho[k], p.rho[v.fluid_index(k)]);
-      EXPECT_TRUE(v.pos[k] == p.pos[v.fluid_index(k)]);
+      EXPECT_TRUE(v.position(k) == p.pos[v.fluid_index(k)]);
     }
     EXPECT_EQ(v.pressure(k), eos.pressure(v.rho[k]));
     EXPECT_EQ(v.sound_speed(k), eos.sound_speed(v.rho[k]));

@@ -238,8 +238,8 @@ TYPED_TEST(KernelTest, PairLoopNeverUsesGradientBeyondSupport) {
     int* bad;
     void pair(Accumulator& a, std::uint32_t k, std::uint32_t l, const Vec<D>& xkl, double r2,
               double f) const {
-      if (k == l || r2 >= radius2 || r2 != norm2(view->pos[k] - view->pos[l]) ||
-          !(xkl == view->pos[k] - view->pos[l]) || !(f < 0.0)) {
+      if (k == l || r2 >= radius2 || r2 != norm2(view->position(k) - view->position(l)) ||
+          !(xkl == view->position(k) - view->position(l)) || !(f < 0.0)) {
 #pragma omp atomic
         ++*bad;
       }

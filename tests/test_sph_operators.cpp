@@ -67,7 +67,7 @@ TYPED_TEST(SphOperatorsTest, LinearPressureGradientRecoveredInBulk) {
   v.build(p, GhostSet<D>{}, eos, w.radius());
   std::vector<double> field(v.size());
   for (std::size_t k = 0; k < v.size(); ++k)
-    field[k] = s.pressure(v.pos[k]);
+    field[k] = s.pressure(v.position(k));
   std::vector<Vec<D>> diff(p.size()), sym(p.size());
   GradientProbe<D> probe{v, field, diff, sym};
   for_each_fluid_pair(v, w, probe);

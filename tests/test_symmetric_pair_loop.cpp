@@ -93,7 +93,7 @@ TYPED_TEST(SymmetricPairLoopTest, EveryPairOnceAndThreadIndependent) {
     for (std::size_t k = 0; k < v.size(); ++k) {
       double count = 0.0, index_sum = 0.0;
       for (std::size_t l = 0; l < v.size(); ++l)
-        if (l != k && norm2(v.pos[k] - v.pos[l]) < w.radius2()) {
+        if (l != k && norm2(v.position(k) - v.position(l)) < w.radius2()) {
           count += 1.0;
           index_sum += static_cast<double>(l);
         }
@@ -136,7 +136,7 @@ TYPED_TEST(SymmetricPairLoopTest, LatticeAtTheSearchRadius) {
   for (std::size_t k = 0; k < v.size(); ++k) {
     double count = 0.0, index_sum = 0.0;
     for (std::size_t l = 0; l < v.size(); ++l)
-      if (l != k && norm2(v.pos[k] - v.pos[l]) < w.radius2()) {
+      if (l != k && norm2(v.position(k) - v.position(l)) < w.radius2()) {
         count += 1.0;
         index_sum += static_cast<double>(l);
       }

@@ -7,7 +7,11 @@
 //
 // What follows from the density is not stored but recomputed where it is needed (pressure and
 // sound speed by the Tait EOS, mass = V rho): the view holds 76 bytes per entry in 2D with the
-// pair loop's sums (docs/performance.md, Memory).
+// pair loop's sums (docs/performance.md, Memory). Positions and velocities are a structure of
+// arrays (x[d][k], u[d][k]), so that the vectorised pair loop loads the components of
+// consecutive entries with plain vector loads, in 2D and in 3D (docs/performance.md, Third
+// round).
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -24,7 +28,7 @@ template <int D> struct NeighborView {
 
   CellGrid<D> grid;
   TaitEos eos{1000.0, 1.0};
-  std::vector<Vec<D>> pos, vel;
+  std::array<std::vector<double>, D> x, u; ///< position and velocity, component d of entry k at [d][k]
   std::vector<double> rho, vol;
   /// Input index of the entry: a fluid index below num_fluid, else num_fluid + ghost index.
   std::vector<std::uint32_t> source;
@@ -32,7 +36,19 @@ template <int D> struct NeighborView {
   std::vector<Vec<D>> grad_rho;  ///< density gradient, when the scheme needs it
   std::vector<double> pair_sums; ///< per-entry sums of the pair loop (symmetric_pair_loop.hpp)
 
-  std::size_t size() const { return pos.size(); }
+  std::size_t size() const { return source.size(); }
+  Vec<D> position(std::size_t k) const {
+    Vec<D> p;
+    for (int d = 0; d < D; ++d)
+      p[d] = x[static_cast<std::size_t>(d)][k];
+    return p;
+  }
+  Vec<D> velocity(std::size_t k) const {
+    Vec<D> v;
+    for (int d = 0; d < D; ++d)
+      v[d] = u[static_cast<std::size_t>(d)][k];
+    return v;
+  }
   bool is_ghost(std::size_t k) const { return source[k] >= num_fluid; }
   /// Fluid index of entry k, or kGhost.
   std::uint32_t fluid_index(std::size_t k) const { return is_ghost(k) ? kGhost : source[k]; }
@@ -50,25 +66,32 @@ template <int D> struct NeighborView {
     grid.build_by(point, n, cell);
     grid.sort_cells_by_x(point);
     source = grid.take_order();
-    pos.resize(n);
-    vel.resize(n);
+    for (int d = 0; d < D; ++d) {
+      x[static_cast<std::size_t>(d)].resize(n);
+      u[static_cast<std::size_t>(d)].resize(n);
+    }
     rho.resize(n);
     vol.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t s = source[k];
       double r, m;
+      Vec<D> p, w;
       if (s < nf) {
-        pos[k] = f.pos[s];
-        vel[k] = f.vel[s];
+        p = f.pos[s];
+        w = f.vel[s];
         r = f.rho[s];
         m = f.mass[s];
       } else {
         const std::size_t gs = s - nf;
-        pos[k] = g.pos[gs];
-        vel[k] = g.vel[gs];
+        p = g.pos[gs];
+        w = g.vel[gs];
         r = g.rho[gs];
         m = g.mass[gs];
+      }
+      for (int d = 0; d < D; ++d) {
+        x[static_cast<std::size_t>(d)][k] = p[d];
+        u[static_cast<std::size_t>(d)][k] = w[d];
       }
       rho[k] = r;
       vol[k] = m / r;
@@ -76,13 +99,13 @@ template <int D> struct NeighborView {
   }
 
   /// Calls f(l, x_kl, r2) for every entry l within `radius2` of point x (excluding none).
-  template <class F> void for_each_near(const Vec<D>& x, double radius2, F&& f) const {
+  template <class F> void for_each_near(const Vec<D>& q, double radius2, F&& f) const {
     std::array<typename CellGrid<D>::Range, CellGrid<D>::kRows> ranges;
-    const int nr = grid.neighbour_ranges(grid.cell_coords(x), ranges);
+    const int nr = grid.neighbour_ranges(grid.cell_coords(q), ranges);
     for (int r = 0; r < nr; ++r)
       for (std::uint32_t l = ranges[static_cast<std::size_t>(r)].begin;
            l < ranges[static_cast<std::size_t>(r)].end; ++l) {
-        const Vec<D> d = x - pos[l];
+        const Vec<D> d = q - position(l);
         const double r2 = norm2(d);
         if (r2 < radius2) f(l, d, r2);
       }

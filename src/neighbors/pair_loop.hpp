@@ -36,12 +36,12 @@ void for_each_fluid_pair(const NeighborView<D>& v, const Kernel& kernel, Interac
     for (std::uint32_t k = own.begin; k < own.end; ++k) {
       const std::uint32_t fi = v.fluid_index(k);
       if (owners == Owners::fluid && fi == NeighborView<D>::kGhost) continue;
-      const Vec<D> xk = v.pos[k];
+      const Vec<D> xk = v.position(k);
       typename Interaction::Accumulator acc{};
       for (int r = 0; r < nr; ++r) {
         const auto rg = ranges[static_cast<std::size_t>(r)];
         for (std::uint32_t l = rg.begin; l < rg.end; ++l) {
-          const Vec<D> xkl = xk - v.pos[l];
+          const Vec<D> xkl = xk - v.position(l);
           const double r2 = norm2(xkl);
           if (r2 >= radius2 || l == k) continue;
           interaction.pair(acc, k, l, xkl, r2, kernel.gradient_factor(r2));

@@ -102,7 +102,7 @@ std::uint64_t for_each_pair_once(const NeighborView<D>& v, const Kernel& kernel,
   constexpr std::array<int, 3> period{3, D == 2 ? 2 : 3, 2};
   sums.resize(n * S);
   double* const sum = sums.data();
-  const Vec<D>* const pos = v.pos.data();
+  const double* const px = v.x[0].data();
   double tally = 0.0;
 #pragma omp parallel reduction(+ : tally)
   {
@@ -133,10 +133,10 @@ std::uint64_t for_each_pair_once(const NeighborView<D>& v, const Kernel& kernel,
         std::array<typename CellGrid<D>::Row, CellGrid<D>::kHalfRows> rows;
         const int nr = grid.half_stencil_rows(ic, rows);
         for (std::uint32_t k = own.begin; k < own.end; ++k) {
-          const Vec<D> xk = pos[k];
+          const Vec<D> xk = v.position(k);
           std::array<double, S + T> acc{};
           auto visit = [&](std::uint32_t l) {
-            const Vec<D> xkl = xk - pos[l];
+            const Vec<D> xkl = xk - v.position(l);
             const double r2 = norm2(xkl);
             if (r2 >= radius2) return;
             interaction.pair(SumRef{acc.data(), 1}, SumRef{sum + l, n}, k, l, xkl, r2,
@@ -162,9 +162,9 @@ std::uint64_t for_each_pair_once(const NeighborView<D>& v, const Kernel& kernel,
                 r == 0
                     ? k + 1
                     : detail::partition_point(row.range.begin, row.range.end,
-                                              [&](std::uint32_t l) { return pos[l][0] - x <= -w; });
+                                              [&](std::uint32_t l) { return px[l] - x <= -w; });
             const std::uint32_t e = detail::partition_point(
-                b, row.range.end, [&](std::uint32_t l) { return pos[l][0] - x < w; });
+                b, row.range.end, [&](std::uint32_t l) { return px[l] - x < w; });
             if (b >= e) continue;
             if constexpr (requires {
                             interaction.range(acc.data(), sum, n, k, k, k, row.reach, kernel);

@@ -71,7 +71,7 @@ public:
     const double vi = v_.vol[i], vj = v_.vol[j];
     const double rhoi = v_.rho[i], rhoj = v_.rho[j];
     const double pf = (eos.pressure(rhoi) + eos.pressure(rhoj)) * f;
-    const Vec<D> uij = v_.vel[j] - v_.vel[i];
+    const Vec<D> uij = v_.velocity(j) - v_.velocity(i);
     const double uij_xij = dot(uij, xij);
     double rate_i = -rhoi * uij_xij, rate_j = -rhoj * uij_xij;
     if constexpr (J != JumpForm::none) {
@@ -127,7 +127,7 @@ public:
     if (reach.end - reach.begin < width) {
       const double radius2 = kernel.radius2();
       for (std::uint32_t l = b; l < e; ++l) {
-        const Vec<D> xil = v_.pos[i] - v_.pos[l];
+        const Vec<D> xil = v_.position(i) - v_.position(l);
         const double r2 = norm2(xil);
         if (r2 < radius2)
           pair(SumRef{si, 1}, SumRef{sums + l, n}, i, l, xil, r2, kernel.gradient_factor(r2));
@@ -158,38 +158,50 @@ private:
   void lanes(double* si, double* __restrict sums, std::size_t n, std::uint32_t i, std::size_t c,
              std::size_t b, std::size_t e, const Kernel& kernel) const {
     const TaitEos& eos = v_.eos;
-    const double* __restrict x = v_.pos.data()->c.data();
-    const double* __restrict u = v_.vel.data()->c.data();
+    // Separate restrict pointers per component (the view is a structure of arrays): GCC then
+    // loads each with plain vector loads. In 2D the third ones alias the second and are unused.
+    const double* __restrict x0 = v_.x[0].data();
+    const double* __restrict x1 = v_.x[1].data();
+    const double* __restrict x2 = v_.x[D - 1].data();
+    const double* __restrict u0 = v_.u[0].data();
+    const double* __restrict u1 = v_.u[1].data();
+    const double* __restrict u2 = v_.u[D - 1].data();
     const double* __restrict rho = v_.rho.data();
     const double* __restrict vol = v_.vol.data();
     const std::uint32_t* __restrict src = v_.source.data();
     const std::uint32_t nf = static_cast<std::uint32_t>(v_.num_fluid);
     [[maybe_unused]] const double* __restrict grad =
         v_.grad_rho.empty() ? nullptr : v_.grad_rho.data()->c.data();
-    double* __restrict sx = sums;
-    double* __restrict sy = sums + n;
+    double* __restrict s0 = sums;
+    double* __restrict s1 = sums + n;
+    double* __restrict s2 = sums + (D - 1) * n;
     double* __restrict sd = sums + D * n;
     const double rhoi = rho[i], pi = eos.pressure(rhoi), vi = vol[i];
     [[maybe_unused]] const double ci = eos.sound_speed(rhoi), mi = vi * rhoi;
     const double fluid_i = src[i] < nf ? 1.0 : 0.0;
-    double xi[D], ui[D];
+    const Vec<D> xi = v_.position(i), ui = v_.velocity(i);
     [[maybe_unused]] double gi[D], hg[D];
     for (int k = 0; k < D; ++k) {
-      xi[k] = x[std::size_t{i} * D + k];
-      ui[k] = u[std::size_t{i} * D + k];
       gi[k] = J == JumpForm::linear ? grad[std::size_t{i} * D + k] : 0.0;
       hg[k] = hydro_g_[k];
     }
     [[maybe_unused]] const double eta = opt_.eta_flux, h = opt_.eps, alpha = opt_.alpha_viscosity;
-    double a0 = 0.0, a1 = 0.0, ar = 0.0, an = 0.0;
-#pragma omp simd reduction(+ : a0, a1, ar, an)
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, ar = 0.0, an = 0.0;
+#pragma omp simd reduction(+ : a0, a1, a2, ar, an)
     for (std::size_t q = 0; q < kLanes; ++q) {
       const std::size_t j = c + q;
-      double xij[D], uij_xij = 0.0, r2 = 0.0;
+      double xij[D], uj[D], uij_xij = 0.0, r2 = 0.0;
+      xij[0] = xi[0] - x0[j];
+      xij[1] = xi[1] - x1[j];
+      uj[0] = u0[j];
+      uj[1] = u1[j];
+      if constexpr (D == 3) {
+        xij[D - 1] = xi[D - 1] - x2[j];
+        uj[D - 1] = u2[j];
+      }
       for (int k = 0; k < D; ++k) {
-        xij[k] = xi[k] - x[j * D + k];
         r2 += xij[k] * xij[k];
-        uij_xij += (u[j * D + k] - ui[k]) * xij[k];
+        uij_xij += (uj[k] - ui[k]) * xij[k];
       }
       // A masked lane is given a distance beyond the support, hence F = 0.
       const double f = kernel.gradient_factor_or_zero(j >= b && j < e ? r2 : kBeyond);
@@ -218,8 +230,12 @@ private:
       }
       a0 += xij[0] * fi;
       a1 += xij[1] * fi;
-      sx[j] -= xij[0] * fj;
-      sy[j] -= xij[1] * fj;
+      s0[j] -= xij[0] * fj;
+      s1[j] -= xij[1] * fj;
+      if constexpr (D == 3) {
+        a2 += xij[D - 1] * fi;
+        s2[j] -= xij[D - 1] * fj;
+      }
       ar += f * vj * rate_i;
       sd[j] += f * vi * rate_j;
       // The tally: this pair counts once for i and once for j, for each that is a fluid particle.
@@ -227,6 +243,7 @@ private:
     }
     si[0] += a0;
     si[1] += a1;
+    if constexpr (D == 3) si[D - 1] += a2;
     si[D] += ar;
     si[D + 1] += an;
   }

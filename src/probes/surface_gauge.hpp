@@ -34,8 +34,8 @@ double surface_elevation(const NeighborView<D>& v, const TruncatedGaussian<D>& w
   for (std::size_t l = 0; l < v.size(); ++l) {
     if (v.is_ghost(l)) continue;
     double d2 = 0.0;
-    for (int k = 0; k < D - 1; ++k) d2 += (v.pos[l][k] - horizontal[k]) * (v.pos[l][k] - horizontal[k]);
-    if (d2 < r2max) top = std::max(top, v.pos[l][vert]);
+    for (int k = 0; k < D - 1; ++k) d2 += (v.x[k][l] - horizontal[k]) * (v.x[k][l] - horizontal[k]);
+    if (d2 < r2max) top = std::max(top, v.x[vert][l]);
   }
   if (!std::isfinite(top)) return std::numeric_limits<double>::quiet_NaN();
   Vec<D> x;

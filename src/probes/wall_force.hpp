@@ -67,7 +67,7 @@ void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
     const std::uint64_t bits = g.walls[v.ghost_index(k)];
     if (bits == 0) continue;
     Vec<D> f = Vec<D>::zero();
-    v.for_each_near(v.pos[k], kernel.radius2(),
+    v.for_each_near(v.position(k), kernel.radius2(),
                     [&](std::uint32_t l, const Vec<D>& x_kl, double r2) {
                       if (v.is_ghost(l)) return;
                       double si[Rates::kSums + Rates::kTallies] = {}, sj[Rates::kSums] = {};
