@@ -28,7 +28,8 @@ template <int D> struct NeighborView {
 
   CellGrid<D> grid;
   TaitEos eos{1000.0, 1.0};
-  std::array<std::vector<double>, D> x, u; ///< position and velocity, component d of entry k at [d][k]
+  std::array<std::vector<double>, D> x,
+      u; ///< position and velocity, component d of entry k at [d][k]
   std::vector<double> rho, vol;
   /// Input index of the entry: a fluid index below num_fluid, else num_fluid + ghost index.
   std::vector<std::uint32_t> source;

@@ -159,10 +159,9 @@ std::uint64_t for_each_pair_once(const NeighborView<D>& v, const Kernel& kernel,
             const double x = xk[0];
             // Own row: the entries after k (those of k's cell before it are met from their side).
             const std::uint32_t b =
-                r == 0
-                    ? k + 1
-                    : detail::partition_point(row.range.begin, row.range.end,
-                                              [&](std::uint32_t l) { return px[l] - x <= -w; });
+                r == 0 ? k + 1
+                       : detail::partition_point(row.range.begin, row.range.end,
+                                                 [&](std::uint32_t l) { return px[l] - x <= -w; });
             const std::uint32_t e = detail::partition_point(
                 b, row.range.end, [&](std::uint32_t l) { return px[l] - x < w; });
             if (b >= e) continue;

@@ -18,6 +18,15 @@
 #include "neighbors/neighbor_view.hpp"
 #include "neighbors/symmetric_pair_loop.hpp"
 
+// GCC's default tuning for AVX-512 machines (-march=native on Sapphire Rapids and others)
+// prefers 256-bit vectors, so an 8-lane loop becomes two 4-lane halves; the pair loop's vectors
+// ask for 512-bit registers instead (half the instructions; docs/performance.md, Third round).
+#if defined(__AVX512F__) && defined(__GNUC__) && !defined(__clang__)
+#define HOULE_WIDE_VECTORS [[gnu::target("prefer-vector-width=512")]]
+#else
+#define HOULE_WIDE_VECTORS
+#endif
+
 namespace houle {
 
 /// The density jump the Rusanov flux diffuses (scheme.md 2).
@@ -136,8 +145,7 @@ public:
     }
     // The widened span [first, first + width): from b, moved back where it would pass reach.
     const std::size_t first = std::min<std::size_t>(b, reach.end - width);
-    for (std::size_t c = first; c < first + width; c += kLanes)
-      lanes(si, sums, n, i, c, b, e, kernel);
+    vectors(si, sums, n, i, first, first + width, b, e, kernel);
   }
 
   void finish(std::uint32_t i, std::uint32_t fluid_index, SumRef s) {
@@ -153,10 +161,13 @@ private:
   static constexpr std::size_t kLanes = 8; ///< doubles per AVX-512 vector
   static constexpr double kBeyond = 1e300; ///< r^2 of a masked lane
 
-  /// One vector of range(): the kLanes entries from c, those outside [b, e) masked out.
+  /// The vectors of range(): the entries of [first, last) (a multiple of kLanes), those outside
+  /// [b, e) masked out. The sums of i are kept per lane over all the vectors and added up once at
+  /// the end (not once per vector: the horizontal sums cost a quarter of a vector's instructions).
   template <class Kernel>
-  void lanes(double* si, double* __restrict sums, std::size_t n, std::uint32_t i, std::size_t c,
-             std::size_t b, std::size_t e, const Kernel& kernel) const {
+  HOULE_WIDE_VECTORS void vectors(double* si, double* __restrict sums, std::size_t n,
+                                  std::uint32_t i, std::size_t first, std::size_t last,
+                                  std::size_t b, std::size_t e, const Kernel& kernel) const {
     const TaitEos& eos = v_.eos;
     // Separate restrict pointers per component (the view is a structure of arrays): GCC then
     // loads each with plain vector loads. In 2D the third ones alias the second and are unused.
@@ -186,66 +197,75 @@ private:
       hg[k] = hydro_g_[k];
     }
     [[maybe_unused]] const double eta = opt_.eta_flux, h = opt_.eps, alpha = opt_.alpha_viscosity;
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0, ar = 0.0, an = 0.0;
-#pragma omp simd reduction(+ : a0, a1, a2, ar, an)
-    for (std::size_t q = 0; q < kLanes; ++q) {
-      const std::size_t j = c + q;
-      double xij[D], uj[D], uij_xij = 0.0, r2 = 0.0;
-      xij[0] = xi[0] - x0[j];
-      xij[1] = xi[1] - x1[j];
-      uj[0] = u0[j];
-      uj[1] = u1[j];
-      if constexpr (D == 3) {
-        xij[D - 1] = xi[D - 1] - x2[j];
-        uj[D - 1] = u2[j];
-      }
-      for (int k = 0; k < D; ++k) {
-        r2 += xij[k] * xij[k];
-        uij_xij += (uj[k] - ui[k]) * xij[k];
-      }
-      // A masked lane is given a distance beyond the support, hence F = 0.
-      const double f = kernel.gradient_factor_or_zero(j >= b && j < e ? r2 : kBeyond);
-      const double rhoj = rho[j], vj = vol[j];
-      const double pf = (pi + eos.pressure(rhoj)) * f;
-      double rate_i = -rhoi * uij_xij, rate_j = -rhoj * uij_xij;
-      if constexpr (J != JumpForm::none) {
-        double jump = rhoj - rhoi;
-        for (int k = 0; k < D; ++k)
-          jump += hg[k] * xij[k];
-        if constexpr (J == JumpForm::linear)
+    // Per-lane sums of i: momentum (D), density rate, pair count.
+    double acc[kSums + kTallies][kLanes] = {};
+    for (std::size_t c = first; c < last; c += kLanes) {
+      // The fluid flags of the lanes, read before the main loop: with a 32-bit load in it GCC
+      // would size its vectors for 8 32-bit lanes (256 bits) and split every double in two.
+      double fluid_j[kLanes];
+      for (std::size_t q = 0; q < kLanes; ++q)
+        fluid_j[q] = src[c + q] < nf ? 1.0 : 0.0;
+#pragma omp simd
+      for (std::size_t q = 0; q < kLanes; ++q) {
+        const std::size_t j = c + q;
+        double xij[D], uj[D], uij_xij = 0.0, r2 = 0.0;
+        xij[0] = xi[0] - x0[j];
+        xij[1] = xi[1] - x1[j];
+        uj[0] = u0[j];
+        uj[1] = u1[j];
+        if constexpr (D == 3) {
+          xij[D - 1] = xi[D - 1] - x2[j];
+          uj[D - 1] = u2[j];
+        }
+        for (int k = 0; k < D; ++k) {
+          r2 += xij[k] * xij[k];
+          uij_xij += (uj[k] - ui[k]) * xij[k];
+        }
+        // A masked lane is given a distance beyond the support, hence F = 0.
+        const double f = kernel.gradient_factor_or_zero(j >= b && j < e ? r2 : kBeyond);
+        const double rhoj = rho[j], vj = vol[j];
+        const double pf = (pi + eos.pressure(rhoj)) * f;
+        double rate_i = -rhoi * uij_xij, rate_j = -rhoj * uij_xij;
+        if constexpr (J != JumpForm::none) {
+          double jump = rhoj - rhoi;
           for (int k = 0; k < D; ++k)
-            jump += 0.5 * (gi[k] + grad[j * D + k]) * xij[k];
-        const double flux = eta * std::max(ci, eos.sound_speed(rhoj)) * jump * std::sqrt(r2);
-        rate_i -= flux;
-        rate_j += flux;
+            jump += hg[k] * xij[k];
+          if constexpr (J == JumpForm::linear)
+            for (int k = 0; k < D; ++k)
+              jump += 0.5 * (gi[k] + grad[j * D + k]) * xij[k];
+          const double flux = eta * std::max(ci, eos.sound_speed(rhoj)) * jump * std::sqrt(r2);
+          rate_i -= flux;
+          rate_j += flux;
+        }
+        double fi = pf * vj, fj = pf * vi;
+        if constexpr (Viscosity) {
+          const double mu = -h * uij_xij / (r2 + 0.01 * h * h);
+          const double pi_f = uij_xij > 0.0 ? -alpha * (0.5 * (ci + eos.sound_speed(rhoj))) * mu /
+                                                  (0.5 * (rhoi + rhoj)) * f
+                                            : 0.0;
+          fi += vj * rhoj * pi_f * rhoi;
+          fj += mi * pi_f * rhoj;
+        }
+        acc[0][q] += xij[0] * fi;
+        acc[1][q] += xij[1] * fi;
+        s0[j] -= xij[0] * fj;
+        s1[j] -= xij[1] * fj;
+        if constexpr (D == 3) {
+          acc[D - 1][q] += xij[D - 1] * fi;
+          s2[j] -= xij[D - 1] * fj;
+        }
+        acc[D][q] += f * vj * rate_i;
+        sd[j] += f * vi * rate_j;
+        // The tally: this pair counts once for i and once for j, for each that is a fluid particle.
+        acc[D + 1][q] += f != 0.0 ? fluid_i + fluid_j[q] : 0.0;
       }
-      double fi = pf * vj, fj = pf * vi;
-      if constexpr (Viscosity) {
-        const double mu = -h * uij_xij / (r2 + 0.01 * h * h);
-        const double pi_f = uij_xij > 0.0 ? -alpha * (0.5 * (ci + eos.sound_speed(rhoj))) * mu /
-                                                (0.5 * (rhoi + rhoj)) * f
-                                          : 0.0;
-        fi += vj * rhoj * pi_f * rhoi;
-        fj += mi * pi_f * rhoj;
-      }
-      a0 += xij[0] * fi;
-      a1 += xij[1] * fi;
-      s0[j] -= xij[0] * fj;
-      s1[j] -= xij[1] * fj;
-      if constexpr (D == 3) {
-        a2 += xij[D - 1] * fi;
-        s2[j] -= xij[D - 1] * fj;
-      }
-      ar += f * vj * rate_i;
-      sd[j] += f * vi * rate_j;
-      // The tally: this pair counts once for i and once for j, for each that is a fluid particle.
-      an += f != 0.0 ? fluid_i + (src[j] < nf ? 1.0 : 0.0) : 0.0;
     }
-    si[0] += a0;
-    si[1] += a1;
-    if constexpr (D == 3) si[D - 1] += a2;
-    si[D] += ar;
-    si[D + 1] += an;
+    for (int m = 0; m < kSums + kTallies; ++m) {
+      double t = 0.0;
+      for (std::size_t q = 0; q < kLanes; ++q)
+        t += acc[m][q];
+      si[m] += t;
+    }
   }
 
   const NeighborView<D>& v_;

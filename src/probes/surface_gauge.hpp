@@ -34,12 +34,14 @@ double surface_elevation(const NeighborView<D>& v, const TruncatedGaussian<D>& w
   for (std::size_t l = 0; l < v.size(); ++l) {
     if (v.is_ghost(l)) continue;
     double d2 = 0.0;
-    for (int k = 0; k < D - 1; ++k) d2 += (v.x[k][l] - horizontal[k]) * (v.x[k][l] - horizontal[k]);
+    for (int k = 0; k < D - 1; ++k)
+      d2 += (v.x[k][l] - horizontal[k]) * (v.x[k][l] - horizontal[k]);
     if (d2 < r2max) top = std::max(top, v.x[vert][l]);
   }
   if (!std::isfinite(top)) return std::numeric_limits<double>::quiet_NaN();
   Vec<D> x;
-  for (int k = 0; k < D - 1; ++k) x[k] = horizontal[k];
+  for (int k = 0; k < D - 1; ++k)
+    x[k] = horizontal[k];
   const double step = 0.25 * dx;
   double z = std::min(top + w.radius(), z_hi);
   x[vert] = z;
