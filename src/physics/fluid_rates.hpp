@@ -117,20 +117,19 @@ public:
 
   /// pair() for every candidate l in [b, e) of entry i, vectorised over l: every candidate is
   /// evaluated and those outside the support contribute F = 0 (no branch). The same formulas as
-  /// pair(), the sums of i in the order of the vector lanes; the sums of l are the arrays
-  /// sums + m n (structure of arrays), read and written with plain vector loads and stores. The
-  /// loop runs over whole vectors of kLanes consecutive entries: [b, e) is widened to a multiple
-  /// of kLanes inside `reach` (entries no other thread touches meanwhile), the lanes outside
-  /// [b, e) masked (F = 0: they add exact zeros). A fixed trip count of kLanes per vector lets
-  /// GCC emit straight vector code with no scalar remainder (with a variable trip count it ran
+  /// pair(), the sums of i per vector lane, added up at the end of the range; the sums of l are the
+  /// arrays sums + m n (structure of arrays), read and written with plain vector loads and stores.
+  /// The loop runs over whole vectors of kLanes consecutive entries: [b, e) is widened to a
+  /// multiple of kLanes inside `reach` (entries no other thread touches meanwhile), the lanes
+  /// outside [b, e) masked (F = 0: they add exact zeros). A fixed trip count of kLanes per vector
+  /// lets GCC emit straight vector code with no scalar remainder (with a variable trip count it ran
   /// the scalar remainder for every range shorter than 15). Where `reach` is shorter than one
-  /// vector, pair() runs on the neighbours. 2D only: GCC does not vectorise the 3D loop (stride-3
-  /// positions), and evaluated in scalar code on every candidate it took 1.5 x the gather loop's
-  /// time; 3D uses pair() instead.
+  /// vector, pair() runs on the neighbours. 2D and 3D: with the view's positions and velocities
+  /// as a structure of arrays GCC vectorises the 3D loop too (it did not with stride-3 positions,
+  /// when 3D used pair(); the vector loop takes half its time, docs/performance.md, Third round).
   template <class Kernel>
-  requires(D == 2) void range(double* si, double* __restrict sums, std::size_t n, std::uint32_t i,
-                              std::uint32_t b, std::uint32_t e, CellGrid<2>::Range reach,
-                              const Kernel& kernel) const {
+  void range(double* si, double* __restrict sums, std::size_t n, std::uint32_t i, std::uint32_t b,
+             std::uint32_t e, typename CellGrid<D>::Range reach, const Kernel& kernel) const {
     const std::size_t m = e - b;
     const std::size_t width = (m + kLanes - 1) / kLanes * kLanes;
     if (reach.end - reach.begin < width) {
