@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # -fno-math-errno: std::sqrt need not set errno, so the pair loop (sqrt in the flux) vectorises.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=native -fno-math-errno")
+# -mtune-ctrl=use_gather: GCC's tuning emulates vector gathers with scalar loads on recent Intel
+# CPUs; the pair loop's exponential table is a gather, 5-8 % faster as vgatherqpd on the machine
+# of docs/performance.md (Third round). Drop it on CPUs whose microcode makes gathers slow (GDS).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  string(APPEND CMAKE_CXX_FLAGS_RELEASE " -mtune-ctrl=use_gather")
+endif()
 
 option(HOULE_BUILD_TESTS "Build the unit and regression tests" ON)
 option(HOULE_BUILD_BENCH "Build the benchmarks" ON)
