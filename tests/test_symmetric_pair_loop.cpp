@@ -93,7 +93,7 @@ template <int D> BruteForce brute_force(const NeighborView<D>& v, const Truncate
   b.index_sum.assign(v.size(), 0.0);
   for (std::size_t k = 0; k < v.size(); ++k) {
     for (std::size_t l = 0; l < v.size(); ++l)
-      if (l != k && norm2(v.pos[k] - v.pos[l]) < w.radius2()) {
+      if (l != k && norm2(v.position(k) - v.position(l)) < w.radius2()) {
         b.count[k] += 1.0;
         b.index_sum[k] += static_cast<double>(l);
       }

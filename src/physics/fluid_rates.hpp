@@ -18,6 +18,15 @@
 #include "neighbors/neighbor_view.hpp"
 #include "neighbors/symmetric_pair_loop.hpp"
 
+// GCC's default tuning for AVX-512 machines (-march=native on Sapphire Rapids and others)
+// prefers 256-bit vectors, so an 8-lane loop becomes two 4-lane halves; the pair loop's vectors
+// ask for 512-bit registers instead (half the instructions; docs/performance.md, Third round).
+#if defined(__AVX512F__) && defined(__GNUC__) && !defined(__clang__)
+#define HOULE_WIDE_VECTORS [[gnu::target("prefer-vector-width=512")]]
+#else
+#define HOULE_WIDE_VECTORS
+#endif
+
 namespace houle {
 
 /// The density jump the Rusanov flux diffuses (scheme.md 2).
@@ -71,7 +80,7 @@ public:
     const double vi = v_.vol[i], vj = v_.vol[j];
     const double rhoi = v_.rho[i], rhoj = v_.rho[j];
     const double pf = (eos.pressure(rhoi) + eos.pressure(rhoj)) * f;
-    const Vec<D> uij = v_.vel[j] - v_.vel[i];
+    const Vec<D> uij = v_.velocity(j) - v_.velocity(i);
     const double uij_xij = dot(uij, xij);
     double rate_i = -rhoi * uij_xij, rate_j = -rhoj * uij_xij;
     if constexpr (J != JumpForm::none) {
@@ -108,26 +117,25 @@ public:
 
   /// pair() for every candidate l in [b, e) of entry i, vectorised over l: every candidate is
   /// evaluated and those outside the support contribute F = 0 (no branch). The same formulas as
-  /// pair(), the sums of i in the order of the vector lanes; the sums of l are the arrays
-  /// sums + m n (structure of arrays), read and written with plain vector loads and stores. The
-  /// loop runs over whole vectors of kLanes consecutive entries: [b, e) is widened to a multiple
-  /// of kLanes inside `reach` (entries no other thread touches meanwhile), the lanes outside
-  /// [b, e) masked (F = 0: they add exact zeros). A fixed trip count of kLanes per vector lets
-  /// GCC emit straight vector code with no scalar remainder (with a variable trip count it ran
+  /// pair(), the sums of i per vector lane, added up at the end of the range; the sums of l are the
+  /// arrays sums + m n (structure of arrays), read and written with plain vector loads and stores.
+  /// The loop runs over whole vectors of kLanes consecutive entries: [b, e) is widened to a
+  /// multiple of kLanes inside `reach` (entries no other thread touches meanwhile), the lanes
+  /// outside [b, e) masked (F = 0: they add exact zeros). A fixed trip count of kLanes per vector
+  /// lets GCC emit straight vector code with no scalar remainder (with a variable trip count it ran
   /// the scalar remainder for every range shorter than 15). Where `reach` is shorter than one
-  /// vector, pair() runs on the neighbours. 2D only: GCC does not vectorise the 3D loop (stride-3
-  /// positions), and evaluated in scalar code on every candidate it took 1.5 x the gather loop's
-  /// time; 3D uses pair() instead.
+  /// vector, pair() runs on the neighbours. 2D and 3D: with the view's positions and velocities
+  /// as a structure of arrays GCC vectorises the 3D loop too (it did not with stride-3 positions,
+  /// when 3D used pair(); the vector loop takes half its time, docs/performance.md, Third round).
   template <class Kernel>
-  requires(D == 2) void range(double* si, double* __restrict sums, std::size_t n, std::uint32_t i,
-                              std::uint32_t b, std::uint32_t e, CellGrid<2>::Range reach,
-                              const Kernel& kernel) const {
+  void range(double* si, double* __restrict sums, std::size_t n, std::uint32_t i, std::uint32_t b,
+             std::uint32_t e, typename CellGrid<D>::Range reach, const Kernel& kernel) const {
     const std::size_t m = e - b;
     const std::size_t width = (m + kLanes - 1) / kLanes * kLanes;
     if (reach.end - reach.begin < width) {
       const double radius2 = kernel.radius2();
       for (std::uint32_t l = b; l < e; ++l) {
-        const Vec<D> xil = v_.pos[i] - v_.pos[l];
+        const Vec<D> xil = v_.position(i) - v_.position(l);
         const double r2 = norm2(xil);
         if (r2 < radius2)
           pair(SumRef{si, 1}, SumRef{sums + l, n}, i, l, xil, r2, kernel.gradient_factor(r2));
@@ -136,8 +144,7 @@ public:
     }
     // The widened span [first, first + width): from b, moved back where it would pass reach.
     const std::size_t first = std::min<std::size_t>(b, reach.end - width);
-    for (std::size_t c = first; c < first + width; c += kLanes)
-      lanes(si, sums, n, i, c, b, e, kernel);
+    vectors(si, sums, n, i, first, first + width, b, e, kernel);
   }
 
   void finish(std::uint32_t i, std::uint32_t fluid_index, SumRef s) {
@@ -153,82 +160,111 @@ private:
   static constexpr std::size_t kLanes = 8; ///< doubles per AVX-512 vector
   static constexpr double kBeyond = 1e300; ///< r^2 of a masked lane
 
-  /// One vector of range(): the kLanes entries from c, those outside [b, e) masked out.
+  /// The vectors of range(): the entries of [first, last) (a multiple of kLanes), those outside
+  /// [b, e) masked out. The sums of i are kept per lane over all the vectors and added up once at
+  /// the end (not once per vector: the horizontal sums cost a quarter of a vector's instructions).
   template <class Kernel>
-  void lanes(double* si, double* __restrict sums, std::size_t n, std::uint32_t i, std::size_t c,
-             std::size_t b, std::size_t e, const Kernel& kernel) const {
+  HOULE_WIDE_VECTORS void vectors(double* si, double* __restrict sums, std::size_t n,
+                                  std::uint32_t i, std::size_t first, std::size_t last,
+                                  std::size_t b, std::size_t e, const Kernel& kernel) const {
     const TaitEos& eos = v_.eos;
-    const double* __restrict x = v_.pos.data()->c.data();
-    const double* __restrict u = v_.vel.data()->c.data();
+    // Separate restrict pointers per component (the view is a structure of arrays): GCC then
+    // loads each with plain vector loads. In 2D the third ones alias the second and are unused.
+    const double* __restrict x0 = v_.x[0].data();
+    const double* __restrict x1 = v_.x[1].data();
+    const double* __restrict x2 = v_.x[D - 1].data();
+    const double* __restrict u0 = v_.u[0].data();
+    const double* __restrict u1 = v_.u[1].data();
+    const double* __restrict u2 = v_.u[D - 1].data();
     const double* __restrict rho = v_.rho.data();
     const double* __restrict vol = v_.vol.data();
     const std::uint32_t* __restrict src = v_.source.data();
     const std::uint32_t nf = static_cast<std::uint32_t>(v_.num_fluid);
     [[maybe_unused]] const double* __restrict grad =
         v_.grad_rho.empty() ? nullptr : v_.grad_rho.data()->c.data();
-    double* __restrict sx = sums;
-    double* __restrict sy = sums + n;
+    double* __restrict s0 = sums;
+    double* __restrict s1 = sums + n;
+    double* __restrict s2 = sums + (D - 1) * n;
     double* __restrict sd = sums + D * n;
     const double rhoi = rho[i], pi = eos.pressure(rhoi), vi = vol[i];
     [[maybe_unused]] const double ci = eos.sound_speed(rhoi), mi = vi * rhoi;
     const double fluid_i = src[i] < nf ? 1.0 : 0.0;
-    double xi[D], ui[D];
+    const Vec<D> xi = v_.position(i), ui = v_.velocity(i);
     [[maybe_unused]] double gi[D], hg[D];
     for (int k = 0; k < D; ++k) {
-      xi[k] = x[std::size_t{i} * D + k];
-      ui[k] = u[std::size_t{i} * D + k];
       gi[k] = J == JumpForm::linear ? grad[std::size_t{i} * D + k] : 0.0;
       hg[k] = hydro_g_[k];
     }
     [[maybe_unused]] const double eta = opt_.eta_flux, h = opt_.eps, alpha = opt_.alpha_viscosity;
-    double a0 = 0.0, a1 = 0.0, ar = 0.0, an = 0.0;
-#pragma omp simd reduction(+ : a0, a1, ar, an)
-    for (std::size_t q = 0; q < kLanes; ++q) {
-      const std::size_t j = c + q;
-      double xij[D], uij_xij = 0.0, r2 = 0.0;
-      for (int k = 0; k < D; ++k) {
-        xij[k] = xi[k] - x[j * D + k];
-        r2 += xij[k] * xij[k];
-        uij_xij += (u[j * D + k] - ui[k]) * xij[k];
-      }
-      // A masked lane is given a distance beyond the support, hence F = 0.
-      const double f = kernel.gradient_factor_or_zero(j >= b && j < e ? r2 : kBeyond);
-      const double rhoj = rho[j], vj = vol[j];
-      const double pf = (pi + eos.pressure(rhoj)) * f;
-      double rate_i = -rhoi * uij_xij, rate_j = -rhoj * uij_xij;
-      if constexpr (J != JumpForm::none) {
-        double jump = rhoj - rhoi;
-        for (int k = 0; k < D; ++k)
-          jump += hg[k] * xij[k];
-        if constexpr (J == JumpForm::linear)
+    // Per-lane sums of i: momentum (D), density rate, pair count.
+    double acc[kSums + kTallies][kLanes] = {};
+    for (std::size_t c = first; c < last; c += kLanes) {
+      // The fluid flags of the lanes, read before the main loop: with a 32-bit load in it GCC
+      // would size its vectors for 8 32-bit lanes (256 bits) and split every double in two.
+      double fluid_j[kLanes];
+      for (std::size_t q = 0; q < kLanes; ++q)
+        fluid_j[q] = src[c + q] < nf ? 1.0 : 0.0;
+#pragma omp simd
+      for (std::size_t q = 0; q < kLanes; ++q) {
+        const std::size_t j = c + q;
+        double xij[D], uj[D], uij_xij = 0.0, r2 = 0.0;
+        xij[0] = xi[0] - x0[j];
+        xij[1] = xi[1] - x1[j];
+        uj[0] = u0[j];
+        uj[1] = u1[j];
+        if constexpr (D == 3) {
+          xij[D - 1] = xi[D - 1] - x2[j];
+          uj[D - 1] = u2[j];
+        }
+        for (int k = 0; k < D; ++k) {
+          r2 += xij[k] * xij[k];
+          uij_xij += (uj[k] - ui[k]) * xij[k];
+        }
+        // A masked lane is given a distance beyond the support, hence F = 0.
+        const double f = kernel.gradient_factor_or_zero(j >= b && j < e ? r2 : kBeyond);
+        const double rhoj = rho[j], vj = vol[j];
+        const double pf = (pi + eos.pressure(rhoj)) * f;
+        double rate_i = -rhoi * uij_xij, rate_j = -rhoj * uij_xij;
+        if constexpr (J != JumpForm::none) {
+          double jump = rhoj - rhoi;
           for (int k = 0; k < D; ++k)
-            jump += 0.5 * (gi[k] + grad[j * D + k]) * xij[k];
-        const double flux = eta * std::max(ci, eos.sound_speed(rhoj)) * jump * std::sqrt(r2);
-        rate_i -= flux;
-        rate_j += flux;
+            jump += hg[k] * xij[k];
+          if constexpr (J == JumpForm::linear)
+            for (int k = 0; k < D; ++k)
+              jump += 0.5 * (gi[k] + grad[j * D + k]) * xij[k];
+          const double flux = eta * std::max(ci, eos.sound_speed(rhoj)) * jump * std::sqrt(r2);
+          rate_i -= flux;
+          rate_j += flux;
+        }
+        double fi = pf * vj, fj = pf * vi;
+        if constexpr (Viscosity) {
+          const double mu = -h * uij_xij / (r2 + 0.01 * h * h);
+          const double pi_f = uij_xij > 0.0 ? -alpha * (0.5 * (ci + eos.sound_speed(rhoj))) * mu /
+                                                  (0.5 * (rhoi + rhoj)) * f
+                                            : 0.0;
+          fi += vj * rhoj * pi_f * rhoi;
+          fj += mi * pi_f * rhoj;
+        }
+        acc[0][q] += xij[0] * fi;
+        acc[1][q] += xij[1] * fi;
+        s0[j] -= xij[0] * fj;
+        s1[j] -= xij[1] * fj;
+        if constexpr (D == 3) {
+          acc[D - 1][q] += xij[D - 1] * fi;
+          s2[j] -= xij[D - 1] * fj;
+        }
+        acc[D][q] += f * vj * rate_i;
+        sd[j] += f * vi * rate_j;
+        // The tally: this pair counts once for i and once for j, for each that is a fluid particle.
+        acc[D + 1][q] += f != 0.0 ? fluid_i + fluid_j[q] : 0.0;
       }
-      double fi = pf * vj, fj = pf * vi;
-      if constexpr (Viscosity) {
-        const double mu = -h * uij_xij / (r2 + 0.01 * h * h);
-        const double pi_f = uij_xij > 0.0 ? -alpha * (0.5 * (ci + eos.sound_speed(rhoj))) * mu /
-                                                (0.5 * (rhoi + rhoj)) * f
-                                          : 0.0;
-        fi += vj * rhoj * pi_f * rhoi;
-        fj += mi * pi_f * rhoj;
-      }
-      a0 += xij[0] * fi;
-      a1 += xij[1] * fi;
-      sx[j] -= xij[0] * fj;
-      sy[j] -= xij[1] * fj;
-      ar += f * vj * rate_i;
-      sd[j] += f * vi * rate_j;
-      // The tally: this pair counts once for i and once for j, for each that is a fluid particle.
-      an += f != 0.0 ? fluid_i + (src[j] < nf ? 1.0 : 0.0) : 0.0;
     }
-    si[0] += a0;
-    si[1] += a1;
-    si[D] += ar;
-    si[D + 1] += an;
+    for (int m = 0; m < kSums + kTallies; ++m) {
+      double t = 0.0;
+      for (std::size_t q = 0; q < kLanes; ++q)
+        t += acc[m][q];
+      si[m] += t;
+    }
   }
 
   const NeighborView<D>& v_;
