@@ -1,0 +1,78 @@
+// Advice on a valid case that does not stop a run: a lattice that does not fit a wall, a
+// sound speed below the advised one.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "io/case_file.hpp"
+#include "io/case_format.hpp"
+#include "io/case_geometry.hpp"
+
+namespace houle {
+
+using case_detail::format_mm;
+using case_detail::format_vector;
+using case_detail::Lattice;
+using case_detail::lattice_tolerance;
+using case_detail::make_lattice;
+using case_detail::nearest_to_plane;
+using case_detail::velocity_scales;
+using case_detail::VelocityScales;
+
+std::vector<std::string> case_warnings(const CaseConfig& c) {
+  std::vector<std::string> out;
+  const double dx = c.simulation.dx;
+  for (std::size_t i = 0; i < c.fluids.size(); ++i) {
+    const auto& f = c.fluids[i];
+    const Lattice lattice = make_lattice(f, dx);
+    for (const auto& w : c.walls) {
+      const double d = nearest_to_plane(lattice, w.point, w.normal).first;
+      if (d < -lattice_tolerance * dx || d >= 2.0 * dx ||
+          std::abs(d - 0.5 * dx) <= lattice_tolerance * dx) {
+        continue;
+      }
+      // For a box facing an axis-aligned wall the fix is exact: put its face on the wall and
+      // keep a whole number of spacings.
+      std::string fix = "move or resize the block so that its particles are dx/2 from the wall";
+      for (std::size_t a = 0; a < w.normal.size() && f.type == "box"; ++a) {
+        if (std::abs(std::abs(w.normal[a]) - 1.0) > 1e-12) {
+          continue;
+        }
+        auto lo = f.min;
+        auto hi = f.max;
+        if (w.normal[a] > 0.0) {
+          lo[a] = w.point[a];
+          hi[a] = lo[a] + std::max(1.0, std::round((f.max[a] - lo[a]) / dx)) * dx;
+        } else {
+          hi[a] = w.point[a];
+          lo[a] = hi[a] - std::max(1.0, std::round((hi[a] - f.min[a]) / dx)) * dx;
+        }
+        fix = fmt::format("resize the block to min = {}, max = {}", format_vector(lo),
+                          format_vector(hi));
+      }
+      out.push_back(fmt::format("{}:{}: [[fluid]] #{}: the initial lattice does not fit wall "
+                                "'{}': particles at {} instead of {} from it; {}",
+                                c.source, f.line, i, w.name, format_mm(d), format_mm(0.5 * dx),
+                                fix));
+    }
+  }
+  if (!c.fluids.empty() && c.simulation.c0) {
+    const VelocityScales v = velocity_scales(c);
+    const double advised = 10.0 * std::max(v.gravity_wave, v.initial_speed);
+    if (*c.simulation.c0 < advised) {
+      out.push_back(fmt::format(
+          "{}: [simulation] c0 = {:.3g} m/s is below the advised {:.3g} m/s (10 times {}); "
+          "density errors grow like (u/c0)^2, so expect pressure noise of order {:.0f} %",
+          c.source, *c.simulation.c0, advised,
+          v.gravity_wave >= v.initial_speed ? "sqrt(g H)" : "the initial speed",
+          100.0 * std::pow(advised / 10.0 / *c.simulation.c0, 2)));
+    }
+  }
+  return out;
+}
+
+} // namespace houle
