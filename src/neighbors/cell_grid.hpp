@@ -40,11 +40,22 @@ public:
       lo[k] = std::numeric_limits<double>::max();
       hi[k] = std::numeric_limits<double>::lowest();
     }
-    for (std::size_t i = 0; i < n; ++i)
+    // The bounding box, on every thread (min and max are exact in any order).
+#pragma omp parallel
+    {
+      Vec<D> tlo = lo, thi = hi;
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < D; ++k) {
+          tlo[k] = std::min(tlo[k], x_of(i)[k]);
+          thi[k] = std::max(thi[k], x_of(i)[k]);
+        }
+#pragma omp critical(houle_cell_grid_box)
       for (int k = 0; k < D; ++k) {
-        lo[k] = std::min(lo[k], x_of(i)[k]);
-        hi[k] = std::max(hi[k], x_of(i)[k]);
+        lo[k] = std::min(lo[k], tlo[k]);
+        hi[k] = std::max(hi[k], thi[k]);
       }
+    }
     if (n == 0) lo = hi = Vec<D>::zero();
     std::size_t ncells = 1;
     for (int k = 0; k < D; ++k) {

@@ -194,7 +194,8 @@ public:
     compute_rates(t_);
     if (stage_observer_) stage_observer_(0, view_);
     if (on_initial_view) on_initial_view(t_, view_);
-    double max_u2 = 0.0, max_a2 = 0.0;
+    double max_u2 = 0.0, max_a2 = 0.0; // exact in any order: the same on any thread count
+#pragma omp parallel for schedule(static) reduction(max : max_u2, max_a2)
     for (std::size_t i = 0; i < p_.size(); ++i) {
       max_u2 = std::max(max_u2, norm2(p_.vel[i]));
       max_a2 = std::max(max_a2, norm2(dudt_[i]));
@@ -276,7 +277,18 @@ private:
   }
 
   void check_state() const {
+    // The first bad particle, found on every thread (a minimum index: the same particle as a
+    // serial scan), then described by the scan below from there.
+    std::size_t first = p_.size();
+#pragma omp parallel for schedule(static) reduction(min : first)
     for (std::size_t i = 0; i < p_.size(); ++i) {
+      bool ok = std::isfinite(p_.rho[i]) && p_.rho[i] > 0.0;
+      for (int k = 0; k < D; ++k)
+        ok = ok && std::isfinite(p_.pos[i][k]) && std::isfinite(p_.vel[i][k]) &&
+             p_.pos[i][k] >= domain_min_[k] && p_.pos[i][k] <= domain_max_[k];
+      if (!ok) first = std::min(first, i);
+    }
+    for (std::size_t i = first; i < p_.size(); ++i) {
       const char* what = nullptr;
       for (int k = 0; k < D && !what; ++k) {
         if (!std::isfinite(p_.pos[i][k]))
