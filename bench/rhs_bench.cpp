@@ -117,11 +117,11 @@ template <class V> constexpr double elem(const V&) {
 ///   ParticleSet fields (pos, vel, rho, mass, id) and the solver's per-particle buffers (dudt,
 ///   drhodt, and the RK start state pos0, vel0, rho0, allocated by the first step()): per fluid
 ///   particle;
-///   GhostSet fields (pos, vel, rho, mass, source): per ghost;
+///   GhostSet fields (pos, vel, rho, mass, source, walls): per ghost;
 ///   NeighborView arrays (x, u, rho, vol, source, and the pair loop's per-entry sums
 ///   pair_sums; the cell grid keeps no per-point array once the view is built): per view entry
 ///   (fluid + ghost);
-///   the cell grid's per-cell arrays (start, fill): per cell.
+///   the cell grid's per-cell arrays (the starts, and one row of counts per thread): per cell.
 /// Vector capacity slack and the small fixed-size members are not counted.
 template <int D> double bytes_per_particle(const Solver<D>& s) {
   const ParticleSet<D>& p = s.particles();
@@ -131,15 +131,15 @@ template <int D> double bytes_per_particle(const Solver<D>& s) {
   const double ng = nv - nf;
   const double per_fluid = 2 * elem(p.pos) + elem(p.rho) + elem(p.mass) + elem(p.id) +
                            3 * elem(s.acceleration()) + 2 * elem(s.density_rate());
-  const double per_ghost = 2 * sizeof(Vec<D>) + 2 * sizeof(double) + sizeof(std::uint32_t);
+  const double per_ghost =
+      2 * sizeof(Vec<D>) + 2 * sizeof(double) + sizeof(std::uint32_t) + sizeof(std::uint64_t);
   const double per_entry =
       2.0 * D * sizeof(double) + elem(v.rho) + elem(v.vol) + elem(v.source) +
       static_cast<double>(v.grid.order().size()) / static_cast<double>(v.size()) *
           sizeof(std::uint32_t) +
       static_cast<double>(v.pair_sums.size()) / static_cast<double>(v.size()) * sizeof(double);
-  const double per_cell = 2 * sizeof(std::uint32_t);
-  const double cells = static_cast<double>(v.grid.num_cells());
-  return (nf * per_fluid + ng * per_ghost + nv * per_entry + cells * per_cell) / nf;
+  const double cell_bytes = static_cast<double>(v.grid.cell_bytes());
+  return (nf * per_fluid + ng * per_ghost + nv * per_entry + cell_bytes) / nf;
 }
 
 template <int D> void set_common_counters(benchmark::State& state, const Solver<D>& s) {

@@ -6,6 +6,7 @@
 #include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <random>
@@ -199,6 +200,42 @@ TYPED_TEST(CellGridTest, CountingSortIsStableAndRebuildable) {
   std::vector<Vec<D>> none;
   g.build(none.data(), 0, 1.0);
   EXPECT_EQ(g.order().size(), 0u);
+}
+
+// The counting sort runs on every thread, each counting and placing its own block of the input:
+// the order must be the serial stable order (cells in order, input order within a cell) on any
+// number of threads, including more threads than points and threads left with no point.
+TYPED_TEST(CellGridTest, CountingSortOrderIsTheSameOnAnyThreadCount) {
+  constexpr int D = TypeParam::value;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 7.0);
+  for (const std::size_t n : {std::size_t{0}, std::size_t{2}, std::size_t{1000}}) {
+    std::vector<Vec<D>> x(n);
+    for (auto& p : x)
+      for (int k = 0; k < D; ++k)
+        p[k] = u(rng);
+    const int before = omp_get_max_threads();
+    std::vector<std::vector<std::uint32_t>> orders;
+    for (const int threads : {1, 2, 3, 5}) {
+      omp_set_num_threads(threads);
+      CellGrid<D> g;
+      g.build(x.data(), x.size(), 1.0);
+      orders.push_back(g.order());
+      if (n > 0) check_structure(g, x);
+    }
+    omp_set_num_threads(before);
+    // The serial stable order, by sorting the input indices on their cell.
+    CellGrid<D> g;
+    g.build(x.data(), x.size(), 1.0);
+    std::vector<std::uint32_t> expected(n);
+    for (std::size_t i = 0; i < n; ++i)
+      expected[i] = static_cast<std::uint32_t>(i);
+    std::stable_sort(expected.begin(), expected.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return g.linear_index(g.cell_coords(x[a])) < g.linear_index(g.cell_coords(x[b]));
+    });
+    for (const auto& o : orders)
+      EXPECT_EQ(o, expected) << n << " points";
+  }
 }
 
 // NeighborView::for_each_near over fluid + ghost entries equals brute force over the union.

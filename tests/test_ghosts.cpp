@@ -9,6 +9,7 @@
 #include "test_helpers.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -281,6 +282,52 @@ TYPED_TEST(GhostTest, CornerKeepsExactlyTheMirrorsWithinReach) {
     }
   }
   EXPECT_GT(dropped, 10u); // the threshold case was exercised
+}
+
+// The ghosts are built on every thread, each mirroring its own block of particles: the ghost set
+// must be the same, in the same order (particle order), on any number of threads. A box corner
+// region filled with random particles, most near one, two or D walls, some near none.
+TYPED_TEST(GhostTest, SameGhostsInTheSameOrderOnAnyThreadCount) {
+  constexpr int D = TypeParam::value;
+  std::vector<WallState<D>> walls;
+  for (int k = 0; k < D; ++k)
+    walls.push_back({Vec<D>::zero(), Vec<D>::unit(k), Vec<D>::zero(), Vec<D>::zero()});
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.001, 3.0 * kRadius);
+  ParticleSet<D> p;
+  for (int i = 0; i < 700; ++i) {
+    Vec<D> x, v;
+    for (int k = 0; k < D; ++k) {
+      x[k] = u(rng);
+      v[k] = u(rng) - kRadius;
+    }
+    p.push_back(x, v, kRho0 + u(rng), 0.37 + u(rng));
+  }
+  const int before = omp_get_max_threads();
+  std::vector<GhostSet<D>> sets;
+  for (const int threads : {1, 2, 3, 4}) {
+    omp_set_num_threads(threads);
+    GhostSet<D> g;
+    g.pos.resize(5); // stale content must go
+    build_ghosts(p, walls, gravity<D>(), options(true), g);
+    sets.push_back(g);
+  }
+  omp_set_num_threads(before);
+  const GhostSet<D>& a = sets.front();
+  EXPECT_GT(a.size(), p.size() / 2); // most particles are near a wall
+  EXPECT_TRUE(std::is_sorted(a.source.begin(), a.source.end()));
+  for (std::size_t s = 1; s < sets.size(); ++s) {
+    const GhostSet<D>& b = sets[s];
+    ASSERT_EQ(b.size(), a.size()) << "set " << s;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(b.pos[k], a.pos[k]);
+      EXPECT_EQ(b.vel[k], a.vel[k]);
+      EXPECT_EQ(b.rho[k], a.rho[k]);
+      EXPECT_EQ(b.mass[k], a.mass[k]);
+      EXPECT_EQ(b.source[k], a.source[k]);
+      EXPECT_EQ(b.walls[k], a.walls[k]);
+    }
+  }
 }
 
 // No ghost beyond the support: a particle at 3 eps (1 + 1e-9) from a wall gets none, one at

@@ -5,8 +5,11 @@
 // their source, the mirrored normal velocity (relative to the wall) and, by default, the
 // hydrostatically corrected density rho_g = rho_i + (rho0 / c0^2) (g - a_w) . (x_g - x_i).
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include <omp.h>
 
 #include "boundary/wall.hpp"
 #include "core/particles.hpp"
@@ -68,20 +71,22 @@ int keep_nearer_of_nearly_one_plane(const std::vector<WallState<D>>& walls, cons
   return kept;
 }
 
-/// Mirrors of particle (x, u, rho) across the subset `mask` of the walls `near`, applied in order.
+namespace detail {
+
+/// Appends the ghosts of fluid particles [begin, end) to out, in particle order.
 template <int D>
-void build_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
-                  const Vec<D>& gravity, const GhostOptions& opt, GhostSet<D>& out) {
-  out.clear();
-  const std::size_t n = p.size();
+void append_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
+                   const Vec<D>& gravity, const GhostOptions& opt, std::size_t begin,
+                   std::size_t end, GhostSet<D>& out) {
   constexpr int kMaxNear = 8;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     int near[kMaxNear];
     int count = 0;
     for (int w = 0; w < static_cast<int>(walls.size()) && count < kMaxNear; ++w) {
       if (walls[static_cast<std::size_t>(w)].distance(p.pos[i]) < opt.radius) near[count++] = w;
     }
-    count = keep_nearer_of_nearly_one_plane(walls, p.pos[i], near, count);
+    if (count == 0) continue;
+    if (count > 1) count = keep_nearer_of_nearly_one_plane(walls, p.pos[i], near, count);
     // Every non-empty subset of the nearby walls gives one ghost: reflect successively.
     for (unsigned mask = 1; mask < (1u << count); ++mask) {
       Vec<D> x = p.pos[i], u = p.vel[i];
@@ -109,6 +114,56 @@ void build_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& wall
   }
 }
 
+/// Copies ghosts [0, from.size()) of `from` to `to` from position `at` on.
+template <int D> void copy_ghosts(const GhostSet<D>& from, std::size_t at, GhostSet<D>& to) {
+  std::copy(from.pos.begin(), from.pos.end(), to.pos.begin() + static_cast<std::ptrdiff_t>(at));
+  std::copy(from.vel.begin(), from.vel.end(), to.vel.begin() + static_cast<std::ptrdiff_t>(at));
+  std::copy(from.rho.begin(), from.rho.end(), to.rho.begin() + static_cast<std::ptrdiff_t>(at));
+  std::copy(from.mass.begin(), from.mass.end(), to.mass.begin() + static_cast<std::ptrdiff_t>(at));
+  std::copy(from.source.begin(), from.source.end(),
+            to.source.begin() + static_cast<std::ptrdiff_t>(at));
+  std::copy(from.walls.begin(), from.walls.end(),
+            to.walls.begin() + static_cast<std::ptrdiff_t>(at));
+}
+
+} // namespace detail
+
+/// The ghosts of all fluid particles, on every thread: thread t of T mirrors the particles of its
+/// block [n t / T, n (t + 1) / T) into its own buffer (kept between calls, so no allocation once
+/// warm), and the buffers are joined in thread order. The ghosts come in particle order, the same
+/// on any thread count.
+template <int D>
+void build_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
+                  const Vec<D>& gravity, const GhostOptions& opt, GhostSet<D>& out) {
+  const std::size_t n = p.size();
+  std::vector<std::size_t> first; // first ghost of each thread's block, then the total
+#pragma omp parallel
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    static thread_local GhostSet<D> mine;
+    mine.clear();
+    detail::append_ghosts(p, walls, gravity, opt, n * t / threads, n * (t + 1) / threads, mine);
+#pragma omp single
+    first.assign(threads + 1, 0);
+    first[t + 1] = mine.size();
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t r = 0; r < threads; ++r)
+        first[r + 1] += first[r];
+      const std::size_t total = first[threads];
+      out.pos.resize(total);
+      out.vel.resize(total);
+      out.rho.resize(total);
+      out.mass.resize(total);
+      out.source.resize(total);
+      out.walls.resize(total);
+    }
+    detail::copy_ghosts(mine, first[t], out);
+  }
+}
+
 /// What the wall safeguard caught: crossings per wall and the deepest penetration (m).
 struct CrossingStats {
   std::vector<std::uint64_t> per_wall;
@@ -123,6 +178,15 @@ template <int D>
 std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
                               CrossingStats* stats = nullptr,
                               std::vector<Vec<D>>* impulse = nullptr) {
+  // Crossings are rare (none in most steps): look for one on every thread, and correct in one
+  // serial pass only when there is one, so that the sums of the impulse keep their order.
+  bool any = false;
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < walls.size(); ++k)
+      any = any || walls[k].distance(p.pos[i]) < 0.0;
+  if (!any) return 0;
   std::size_t crossings = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t k = 0; k < walls.size(); ++k) {

@@ -10,10 +10,10 @@
 namespace houle {
 
 template <int D> struct ParticleSet {
-  std::vector<Vec<D>> pos;  ///< position (m), double precision
-  std::vector<Vec<D>> vel;  ///< velocity (m/s)
-  std::vector<double> rho;  ///< density (kg/m^3)
-  std::vector<double> mass; ///< mass (kg; per metre in 2D)
+  std::vector<Vec<D>> pos;       ///< position (m), double precision
+  std::vector<Vec<D>> vel;       ///< velocity (m/s)
+  std::vector<double> rho;       ///< density (kg/m^3)
+  std::vector<double> mass;      ///< mass (kg; per metre in 2D)
   std::vector<std::uint32_t> id; ///< stable identifier, the creation index
 
   std::size_t size() const { return pos.size(); }
@@ -34,8 +34,11 @@ template <int D> struct ParticleSet {
   /// Reorders all fields so that new[k] = old[order[k]].
   void permute(const std::vector<std::uint32_t>& order) {
     for_each_field([&order](auto& v) {
-      auto old = v;
-      for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+      const auto old = v;
+      const std::size_t n = order.size();
+#pragma omp parallel for schedule(static)
+      for (std::size_t k = 0; k < n; ++k)
+        v[k] = old[order[k]];
     });
   }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <omp.h>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -68,16 +69,47 @@ public:
     if (ncells > 400'000'000)
       throw std::runtime_error("cell grid too large: particles spread too far");
     start_.assign(ncells + 1, 0);
-    // The cell of each point is computed twice (count, then place) rather than stored: 4 bytes
-    // per point less for a floor and a multiply per coordinate.
-    for (std::size_t i = 0; i < n; ++i)
-      ++start_[linear_cell(cell_coords(x_of(i))) + 1];
-    for (std::size_t c = 0; c < ncells; ++c)
-      start_[c + 1] += start_[c];
     order_.resize(n);
-    fill_.assign(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      order_[fill_[linear_cell(cell_coords(x_of(i)))]++] = static_cast<std::uint32_t>(i);
+    // A stable counting sort on every thread. Thread t of T counts the points of its block
+    // [n t / T, n (t + 1) / T) of the input in its own row of counts_; the rows become each
+    // thread's first slot in every cell (cells in order, and within a cell the threads in order);
+    // then every thread places its block. The points of a cell keep their input order, as in a
+    // serial sort, so the order does not depend on the thread count. The cell of each point is
+    // computed twice (count, then place) rather than stored: 4 bytes per point less for a floor
+    // and a multiply per coordinate.
+#pragma omp parallel
+    {
+      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+      counts_.assign(threads * ncells, 0);
+      std::uint32_t* const mine = counts_.data() + t * ncells;
+      const std::size_t b = n * t / threads, e = n * (t + 1) / threads;
+      for (std::size_t i = b; i < e; ++i)
+        ++mine[linear_cell(cell_coords(x_of(i)))];
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (std::size_t c = 0; c < ncells; ++c) {
+        std::uint32_t total = 0;
+        for (std::size_t r = 0; r < threads; ++r)
+          total += counts_[r * ncells + c];
+        start_[c + 1] = total;
+      }
+#pragma omp single
+      for (std::size_t c = 0; c < ncells; ++c)
+        start_[c + 1] += start_[c];
+#pragma omp for schedule(static)
+      for (std::size_t c = 0; c < ncells; ++c) {
+        std::uint32_t slot = start_[c];
+        for (std::size_t r = 0; r < threads; ++r) {
+          const std::uint32_t k = counts_[r * ncells + c];
+          counts_[r * ncells + c] = slot;
+          slot += k;
+        }
+      }
+      for (std::size_t i = b; i < e; ++i)
+        order_[mine[linear_cell(cell_coords(x_of(i)))]++] = static_cast<std::uint32_t>(i);
+    }
   }
 
   /// Sorts the points of every cell by their first coordinate (a stable insertion sort: equal
@@ -102,6 +134,12 @@ public:
   /// sources); order() is empty afterwards.
   std::vector<std::uint32_t> take_order() {
     return std::move(order_);
+  }
+
+  /// Bytes of the per-cell arrays: the cell starts and one row of counts per thread of the
+  /// last build.
+  std::size_t cell_bytes() const {
+    return (start_.size() + counts_.size()) * sizeof(std::uint32_t);
   }
 
   std::size_t num_cells() const {
@@ -231,7 +269,7 @@ private:
   double cell_size_ = 1.0, inv_cell_ = 1.0;
   Vec<D> origin_{};
   std::array<int, D> dims_{};
-  std::vector<std::uint32_t> start_, order_, fill_;
+  std::vector<std::uint32_t> start_, order_, counts_;
 };
 
 } // namespace houle

@@ -215,9 +215,10 @@ public:
     } else if (t_ + 1.5 * dt > t_stop) {
       dt = 0.5 * (t_stop - t_);
     }
-    pos0_ = p_.pos;
-    vel0_ = p_.vel;
-    rho0_ = p_.rho;
+    // The start state U^n, kept by the first stage's update as it reads it (one pass less).
+    pos0_.resize(p_.size());
+    vel0_.resize(p_.size());
+    rho0_.resize(p_.size());
     for (std::size_t s = 0; s < stages_.size(); ++s) {
       const SspStage& st = stages_[s];
       if (s > 0) {
@@ -225,8 +226,14 @@ public:
         if (stage_observer_) stage_observer_(s, view_);
       }
       const double a = st.alpha, b = 1.0 - st.alpha;
+      const bool first_stage = s == 0;
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < p_.size(); ++i) {
+        if (first_stage) {
+          pos0_[i] = p_.pos[i];
+          vel0_[i] = p_.vel[i];
+          rho0_[i] = p_.rho[i];
+        }
         const Vec<D> x = p_.pos[i] + p_.vel[i] * dt;
         const Vec<D> u = p_.vel[i] + dudt_[i] * dt;
         const double r = p_.rho[i] + drhodt_[i] * dt;
