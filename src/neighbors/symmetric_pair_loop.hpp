@@ -81,6 +81,22 @@ std::uint32_t partition_point(std::uint32_t b, std::uint32_t e, Below below) {
   return b;
 }
 
+/// The same, from a guess g in [b, e]: a walk down or up to the partition point, exact like the
+/// bisection. The window bounds of consecutive particles of a cell (x-sorted) lie a few entries
+/// apart, so the walk takes a few predictable steps where the bisection takes log2 of the row.
+template <class Below>
+std::uint32_t partition_point_from(std::uint32_t b, std::uint32_t e, std::uint32_t g, Below below) {
+  if (g > b && !below(g - 1)) {
+    do
+      --g;
+    while (g > b && !below(g - 1));
+    return g;
+  }
+  while (g < e && below(g))
+    ++g;
+  return g;
+}
+
 } // namespace detail
 
 template <int D, Owners owners = Owners::fluid, class Kernel, class Interaction>
@@ -132,6 +148,9 @@ std::uint64_t for_each_pair_once(const NeighborView<D>& v, const Kernel& kernel,
         if (own.begin == own.end) continue;
         std::array<typename CellGrid<D>::Row, CellGrid<D>::kHalfRows> rows;
         const int nr = grid.half_stencil_rows(ic, rows);
+        // Each row's window bounds for the previous particle of the cell (0 if it skipped the
+        // row): the next one's start there, clamped to the row (the first particle bisects).
+        std::array<std::uint32_t, CellGrid<D>::kHalfRows> last_b{}, last_e{};
         for (std::uint32_t k = own.begin; k < own.end; ++k) {
           const Vec<D> xk = v.position(k);
           std::array<double, S + T> acc{};
@@ -157,13 +176,22 @@ std::uint64_t for_each_pair_once(const NeighborView<D>& v, const Kernel& kernel,
             if (gap2 >= radius2) continue;
             const double w = std::sqrt(radius2 - gap2) + margin;
             const double x = xk[0];
+            auto before_window = [&](std::uint32_t l) { return px[l] - x <= -w; };
+            auto in_reach = [&](std::uint32_t l) { return px[l] - x < w; };
+            const bool walk = k > own.begin;
+            const auto ru = static_cast<std::size_t>(r);
             // Own row: the entries after k (those of k's cell before it are met from their side).
             const std::uint32_t b =
                 r == 0 ? k + 1
-                       : detail::partition_point(row.range.begin, row.range.end,
-                                                 [&](std::uint32_t l) { return px[l] - x <= -w; });
-            const std::uint32_t e = detail::partition_point(
-                b, row.range.end, [&](std::uint32_t l) { return px[l] - x < w; });
+                : walk ? detail::partition_point_from(
+                             row.range.begin, row.range.end,
+                             std::clamp(last_b[ru], row.range.begin, row.range.end), before_window)
+                       : detail::partition_point(row.range.begin, row.range.end, before_window);
+            const std::uint32_t e = walk ? detail::partition_point_from(
+                                               b, row.range.end, std::max(last_e[ru], b), in_reach)
+                                         : detail::partition_point(b, row.range.end, in_reach);
+            last_b[ru] = b;
+            last_e[ru] = e;
             if (b >= e) continue;
             if constexpr (requires {
                             interaction.range(acc.data(), sum, n, k, k, k, row.reach, kernel);
