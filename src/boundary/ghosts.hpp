@@ -24,12 +24,27 @@ template <int D> struct GhostSet {
 
   std::size_t size() const { return pos.size(); }
   void clear() {
-    pos.clear();
-    vel.clear();
-    rho.clear();
-    mass.clear();
-    source.clear();
-    walls.clear();
+    for_each_field(*this, *this, [](auto&, auto& v) { v.clear(); });
+  }
+  void resize(std::size_t n) {
+    for_each_field(*this, *this, [n](auto&, auto& v) { v.resize(n); });
+  }
+  /// Copies this set's ghosts into `to` from position `at` on (to holds at least at + size()).
+  void copy_into(GhostSet& to, std::size_t at) const {
+    for_each_field(*this, to, [at](const auto& from, auto& v) {
+      std::copy(from.begin(), from.end(), v.begin() + static_cast<std::ptrdiff_t>(at));
+    });
+  }
+
+private:
+  /// Calls f(a's field, b's field) for every per-ghost field: the one list of the fields.
+  template <class F> static void for_each_field(const GhostSet& a, GhostSet& b, F&& f) {
+    f(a.pos, b.pos);
+    f(a.vel, b.vel);
+    f(a.rho, b.rho);
+    f(a.mass, b.mass);
+    f(a.source, b.source);
+    f(a.walls, b.walls);
   }
 };
 
@@ -114,18 +129,6 @@ void append_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& wal
   }
 }
 
-/// Copies ghosts [0, from.size()) of `from` to `to` from position `at` on.
-template <int D> void copy_ghosts(const GhostSet<D>& from, std::size_t at, GhostSet<D>& to) {
-  std::copy(from.pos.begin(), from.pos.end(), to.pos.begin() + static_cast<std::ptrdiff_t>(at));
-  std::copy(from.vel.begin(), from.vel.end(), to.vel.begin() + static_cast<std::ptrdiff_t>(at));
-  std::copy(from.rho.begin(), from.rho.end(), to.rho.begin() + static_cast<std::ptrdiff_t>(at));
-  std::copy(from.mass.begin(), from.mass.end(), to.mass.begin() + static_cast<std::ptrdiff_t>(at));
-  std::copy(from.source.begin(), from.source.end(),
-            to.source.begin() + static_cast<std::ptrdiff_t>(at));
-  std::copy(from.walls.begin(), from.walls.end(),
-            to.walls.begin() + static_cast<std::ptrdiff_t>(at));
-}
-
 } // namespace detail
 
 /// The ghosts of all fluid particles, on every thread: thread t of T mirrors the particles of its
@@ -152,15 +155,9 @@ void build_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& wall
     {
       for (std::size_t r = 0; r < threads; ++r)
         first[r + 1] += first[r];
-      const std::size_t total = first[threads];
-      out.pos.resize(total);
-      out.vel.resize(total);
-      out.rho.resize(total);
-      out.mass.resize(total);
-      out.source.resize(total);
-      out.walls.resize(total);
+      out.resize(first[threads]);
     }
-    detail::copy_ghosts(mine, first[t], out);
+    mine.copy_into(out, first[t]);
   }
 }
 
