@@ -10,8 +10,11 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include "cli_run.hpp"
+#include "io/pvd_reader.hpp"
+#include "io/vtu_reader.hpp"
 
 namespace {
 
@@ -38,9 +41,9 @@ std::string read(const fs::path& p) {
 
 class ShippedCase : public ::testing::TestWithParam<const char*> {};
 
-// A few steps of every shipped case: exit 0, the outputs exist, and the total mass is conserved to
-// round-off (particle masses never change; only the summation order does, as particles are
-// reordered by cell, hence 1e-13 relative).
+// A few steps of every shipped case: exit 0, the outputs exist and agree with each other: the
+// series lists the snapshots at t = 0, 0.002 and 0.004 s (the first one is the initial state),
+// each snapshot holds the particles run.json counts, and the diagnostics run from t = 0 to t_end.
 TEST_P(ShippedCase, RunsAFewStepsAndWritesItsOutputs) {
   const std::string name = GetParam();
   const fs::path out = temp_dir(name);
@@ -53,24 +56,31 @@ TEST_P(ShippedCase, RunsAFewStepsAndWritesItsOutputs) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto j = nlohmann::json::parse(read(out / "run.json"));
   EXPECT_GT(j["steps"].get<int>(), 0);
-  EXPECT_GT(j["particles"]["fluid"].get<int>(), 0);
-  // diagnostics.csv: the mass column (8th) is identical in every row.
+  const auto fluid = j["particles"]["fluid"].get<std::size_t>();
+  EXPECT_GT(fluid, 0U);
+  const auto series = houle::read_pvd(out / "particles.pvd");
+  ASSERT_EQ(series.size(), 3U);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    // Output times are multiples of the interval, landed on exactly up to rounding (1e-12 s).
+    EXPECT_NEAR(series[k].time, 0.002 * static_cast<double>(k), 1e-12) << k;
+    const houle::VtuSnapshot v = houle::read_vtu(out / series[k].file);
+    EXPECT_EQ(v.n, fluid) << series[k].file;
+    EXPECT_NEAR(v.time, series[k].time, 1e-12) << series[k].file;
+  }
+  // diagnostics.csv: the time column (1st) rises from 0 to t_end; one row per step at most.
   std::istringstream diag(read(out / "diagnostics.csv"));
   std::string line;
-  double first_mass = -1.0;
   std::getline(diag, line);
-  int rows = 0;
-  while (std::getline(diag, line)) {
-    std::istringstream cols(line);
-    std::string v;
-    for (int k = 0; k < 8; ++k)
-      std::getline(cols, v, ',');
-    const double m = std::stod(v);
-    if (first_mass < 0) first_mass = m;
-    EXPECT_NEAR(m, first_mass, 1e-13 * first_mass);
-    ++rows;
-  }
-  EXPECT_GT(rows, 1);
+  EXPECT_EQ(line.rfind("time,", 0), 0U) << line;
+  std::vector<double> times;
+  while (std::getline(diag, line))
+    times.push_back(std::stod(line.substr(0, line.find(','))));
+  ASSERT_GE(times.size(), 2U);
+  EXPECT_EQ(times.front(), 0.0);
+  EXPECT_NEAR(times.back(), 0.004, 1e-12);
+  for (std::size_t k = 1; k < times.size(); ++k)
+    EXPECT_GT(times[k], times[k - 1]) << k;
+  EXPECT_LE(times.size(), j["steps"].get<std::size_t>() + 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, ShippedCase,

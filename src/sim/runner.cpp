@@ -152,9 +152,15 @@ public:
           interrupted = true;
           break;
         }
-        const double t_stop =
-            std::min({t_end, field_.next_time(), probe_.next_time(), gauge_.next_time(),
-                      diag_.next_time(), force_meter_ ? force_.next_time() : t_end});
+        // The step lands on the next instant of every schedule that is ahead of the clock. A
+        // schedule whose interval is shorter than the step falls behind (it samples at every step
+        // instead) and must not hold the others back: its instant, already past, would otherwise
+        // make t_stop the current time and the step run unbounded past the next snapshot.
+        const auto upcoming = [&](const Schedule& s) {
+          return s.due(solver_.time()) ? t_end : s.next_time();
+        };
+        const double t_stop = std::min({t_end, upcoming(field_), upcoming(probe_), upcoming(gauge_),
+                                        upcoming(diag_), force_meter_ ? upcoming(force_) : t_end});
         // A zero-length step would loop forever; due events are handled before stepping.
         solver_.step(t_stop > solver_.time() ? t_stop : t_end, sample);
         if (force_meter_) force_meter_->end_step(solver_.last_dt());
