@@ -31,8 +31,26 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # MPI (docs/cluster.md): optional; without it houle runs on one process, the same code path.
+# MPI found or said loudly: without it the MPI tests (label mpi) are not built. Where MPI must be
+# there (CI, HOULE_REQUIRE_MPI=ON or the environment variable of that name set), its absence is an
+# error instead of a silently shorter test suite.
+option(HOULE_REQUIRE_MPI "Fail the configure step when MPI is not found" OFF)
+if(DEFINED ENV{HOULE_REQUIRE_MPI} AND NOT "$ENV{HOULE_REQUIRE_MPI}" STREQUAL "0")
+  set(HOULE_REQUIRE_MPI ON)
+endif()
 if(HOULE_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
+endif()
+if(NOT MPI_CXX_FOUND)
+  if(HOULE_REQUIRE_MPI)
+    message(FATAL_ERROR "MPI is required (HOULE_REQUIRE_MPI) but was not found"
+      ": install libopenmpi-dev openmpi-bin (make deps) or configure "
+      "with -DHOULE_WITH_MPI=ON")
+  endif()
+  message(WARNING "MPI not found or HOULE_WITH_MPI=OFF: houle builds for one process and the MPI "
+    "tests (ctest label mpi: parallel runs against serial, restarts across process counts, "
+    "rebalancing, the wave flume on 2 processes) are NOT part of this test suite. Install "
+    "libopenmpi-dev openmpi-bin (make deps) to build them.")
 endif()
 
 # Version and git revision, recorded in run.json.
@@ -78,37 +96,43 @@ if(HOULE_BUILD_TESTS)
     HOULE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HOULE_BINARY="$<TARGET_FILE:houle>")
   add_dependencies(houle_tests houle)
   gtest_discover_tests(houle_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # The category of each discovered test (theory, conservation, regression, interface), read by
+  # ctest after the discovered tests; `make test` prints the count per category.
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_SOURCE_DIR}/tests/categories.cmake)
   # Quick validations (docs/validation/): each driver exits non-zero when a target is missed.
   # They run through `houle validate NAME`, the documented command.
   add_test(NAME validation.wave_flume_quick
     COMMAND $<TARGET_FILE:houle> validate wave-flume --quick --threads 1
       --out ${CMAKE_BINARY_DIR}/validation/wave-flume-quick)
-  set_tests_properties(validation.wave_flume_quick PROPERTIES TIMEOUT 1200 COST 1000)
+  set_tests_properties(validation.wave_flume_quick PROPERTIES TIMEOUT 1200 COST 1000
+    LABELS "theory;validation")
   # Quick solitary-wave validation (docs/validation/solitary.md): one run of
   # cases/solitary_wall_2d.toml on one thread; exits non-zero when a target is missed.
   add_test(NAME validate_solitary_quick
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/solitary.py --quick --threads 1
       --houle $<TARGET_FILE:houle> --out ${CMAKE_BINARY_DIR}/validation/solitary-quick)
-  set_tests_properties(validate_solitary_quick PROPERTIES TIMEOUT 1800)
+  set_tests_properties(validate_solitary_quick PROPERTIES TIMEOUT 1800 LABELS "theory;validation")
   # Quick triangular-jet validation (docs/validation/triangular-jet.md): one angle, coarse; it
   # asserts the self-similarity of the wall pressure peaks and the wall impulse = momentum loss.
   add_test(NAME validation.triangular_jet_quick
     COMMAND $<TARGET_FILE:houle> validate triangular-jet --quick
       --out ${CMAKE_BINARY_DIR}/validation/triangular-jet-quick)
-  set_tests_properties(validation.triangular_jet_quick PROPERTIES TIMEOUT 600)
+  set_tests_properties(validation.triangular_jet_quick PROPERTIES TIMEOUT 600
+    LABELS "theory;validation")
   # Study files of `houle validate focused --study` (docs/validation/solitary.md): the reader's
   # messages for bad input and the runner's checks (scripts/test_houle_study.py).
   add_test(NAME validation.study_reader
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_houle_study.py
       --houle $<TARGET_FILE:houle>)
-  set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120)
+  set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120 LABELS interface)
   # A tiny end-to-end study: two coarse runs of cases/focused_wall_2d.toml at once, analysed and
   # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails.
   add_test(NAME validation.focused_study_tiny
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/focused.py
       --study ${CMAKE_SOURCE_DIR}/tests/studies/focused_tiny.toml --houle $<TARGET_FILE:houle>
       --out ${CMAKE_BINARY_DIR}/validation/focused-study-tiny)
-  set_tests_properties(validation.focused_study_tiny PROPERTIES TIMEOUT 600)
+  set_tests_properties(validation.focused_study_tiny PROPERTIES TIMEOUT 600
+    LABELS "interface;validation")
   # Parallel runs against the serial run, particle by particle (docs/cluster.md).
   if(MPI_CXX_FOUND)
     function(houle_mpi_test case)
@@ -121,7 +145,8 @@ if(HOULE_BUILD_TESTS)
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-compare/${name} --processes 1 2 3 ${ARGN})
-      set_tests_properties(mpi.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS mpi
+      set_tests_properties(mpi.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+        LABELS "conservation;mpi"
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
     endfunction()
     houle_mpi_test(cases/hydrostatic_tank_2d)
@@ -157,7 +182,8 @@ if(HOULE_BUILD_TESTS)
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-${scenario}/${name} --scenario ${scenario} ${ARGN})
-      set_tests_properties(mpi.${scenario}.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS mpi
+      set_tests_properties(mpi.${scenario}.${name} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+        LABELS "conservation;mpi"
         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
     endfunction()
     # Rebalanced every 4 steps: a restart on as many processes keeps the rebalanced slabs.
@@ -174,9 +200,25 @@ if(HOULE_BUILD_TESTS)
         --mpiexec ${MPIEXEC_EXECUTABLE} --out ${CMAKE_BINARY_DIR}/validation/wave-flume-quick-np2
         --compare-with ${CMAKE_BINARY_DIR}/validation/wave-flume-quick)
     set_tests_properties(validation.wave_flume_quick_mpi2 PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE
-      FIXTURES_REQUIRED wave_flume_quick LABELS "mpi;validation"
+      FIXTURES_REQUIRED wave_flume_quick LABELS "conservation;mpi;validation"
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
   endif()
+  # Every test registered here carries one category label (docs/testing.md); the discovered gtest
+  # tests get theirs from tests/categories.cmake.
+  get_property(houle_ctests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS houle_ctests)
+    get_test_property(${t} LABELS labels)
+    set(n 0)
+    foreach(category theory conservation regression interface)
+      if(category IN_LIST labels)
+        math(EXPR n "${n} + 1")
+      endif()
+    endforeach()
+    if(NOT n EQUAL 1)
+      message(FATAL_ERROR "test ${t} must carry exactly one of the labels theory, conservation, "
+        "regression, interface (docs/testing.md); it has: ${labels}")
+    endif()
+  endforeach()
 endif()
 
 if(HOULE_BUILD_BENCH)
