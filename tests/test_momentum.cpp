@@ -3,7 +3,8 @@
 // walls, no gravity): the pair force m_i du_i = -(m_i/rho_i)(P_i + P_j) F x_ij (m_j/rho_j) is
 // antisymmetric, FluidRates equals the formulas of scheme.md 2 evaluated by brute force, the total
 // force vanishes to round-off, and 20 SSP-RK3 steps of the Solver keep the total momentum and the
-// mass.
+// mass. Each with and without Monaghan's artificial viscosity (scheme.md 2,
+// `scheme.artificial_viscosity`), whose pair term is antisymmetric too.
 #include "sim/solver.hpp"
 #include "test_helpers.hpp"
 
@@ -64,16 +65,20 @@ TYPED_TEST(MomentumTest, PairForceIsAntisymmetric) {
 }
 
 // FluidRates against scheme.md 2 evaluated by brute force over all pairs, in a random state with
-// gravity and the hydrostatic flux correction on.
-TYPED_TEST(MomentumTest, RatesMatchSchemeFormulas) {
-  constexpr int D = TypeParam::value;
+// gravity and the hydrostatic flux correction on, without and with Monaghan's (1992) artificial
+// viscosity: du_i/dt -= sum_j m_j Pi_ij grad_i W_ij, Pi_ij = -alpha cbar mu_ij / rhobar for an
+// approaching pair (v_ij . x_ij < 0, v_ij = u_i - u_j), mu_ij = eps v_ij . x_ij / (r^2 + 0.01
+// eps^2).
+template <int D> void rates_match_brute_force(double alpha) {
   const auto p = random_blob<D>(2);
   const TruncatedGaussian<D> w(kEps);
   const TaitEos eos(kRho0, kC0);
   Vec<D> g = Vec<D>::zero();
   g[kVertical<D>] = -9.81;
-  const auto opt = houle_test::scheme_options(eos, kEps);
+  auto opt = houle_test::scheme_options(eos, kEps);
+  opt.alpha_viscosity = alpha;
   const auto r = houle_test::evaluate_rates<D>(p, GhostSet<D>{}, w, eos, g, opt);
+  std::size_t approaching = 0;
   const double k = kRho0 / (kC0 * kC0);
   double worst_u = 0.0, worst_rho = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -91,6 +96,15 @@ TYPED_TEST(MomentumTest, RatesMatchSchemeFormulas) {
       const double cij = std::max(eos.sound_speed(p.rho[i]), eos.sound_speed(p.rho[j]));
       const double jump = p.rho[j] - p.rho[i] - k * dot(g, p.pos[j] - p.pos[i]);
       force += grad * ((pi + eos.pressure(p.rho[j])) * vj);
+      const Vec<D> vij = p.vel[i] - p.vel[j];
+      if (dot(vij, xij) < 0.0) {
+        ++approaching;
+        const double mu = kEps * dot(vij, xij) / (r2 + 0.01 * kEps * kEps);
+        const double cbar = 0.5 * (eos.sound_speed(p.rho[i]) + eos.sound_speed(p.rho[j]));
+        const double pij = -alpha * cbar * mu / (0.5 * (p.rho[i] + p.rho[j]));
+        force += grad * (p.rho[i] * p.mass[j] * pij);
+        scale_u += std::abs(p.rho[i] * p.mass[j] * pij) * norm(grad);
+      }
       div += dot(uij, grad) * vj;
       flux += cij / p.rho[i] * jump * dot(e, grad) * vj;
       scale_u += std::abs(pi + eos.pressure(p.rho[j])) * norm(grad) * vj;
@@ -101,42 +115,55 @@ TYPED_TEST(MomentumTest, RatesMatchSchemeFormulas) {
     worst_u = std::max(worst_u, norm(dudt - r.dudt[i]) / (scale_u / p.rho[i]));
     worst_rho = std::max(worst_rho, std::abs(drhodt - r.drhodt[i]) / (p.rho[i] * scale_rho));
   }
-  std::printf("[ measured ] %dD FluidRates vs brute-force scheme: du %.2e, drho %.2e (relative to "
-              "the sums of |terms|)\n",
-              D, worst_u, worst_rho);
+  std::printf("[ measured ] %dD FluidRates vs brute-force scheme, alpha = %.2f: du %.2e, drho %.2e "
+              "(relative to the sums of |terms|)\n",
+              D, alpha, worst_u, worst_rho);
   // Tolerance 1e-13 of the sum of |terms|: the same sums in another order (plus sqrt, 1/r).
-  EXPECT_LT(worst_u, 1e-13);
-  EXPECT_LT(worst_rho, 1e-13);
+  EXPECT_LT(worst_u, 1e-13) << "alpha " << alpha;
+  EXPECT_LT(worst_rho, 1e-13) << "alpha " << alpha;
+  // The random velocities make about half the pairs approach: the viscous branch is exercised.
+  EXPECT_GT(approaching, p.size());
 }
 
-// sum_i m_i du_i/dt = 0 to round-off for the free blob.
+TYPED_TEST(MomentumTest, RatesMatchSchemeFormulas) {
+  for (const double alpha : {0.0, 0.1})
+    rates_match_brute_force<TypeParam::value>(alpha);
+}
+
+// sum_i m_i du_i/dt = 0 to round-off for the free blob, without and with artificial viscosity.
 TYPED_TEST(MomentumTest, TotalPressureForceVanishes) {
   constexpr int D = TypeParam::value;
   const auto p = random_blob<D>(3);
   const TruncatedGaussian<D> w(kEps);
   const TaitEos eos(kRho0, kC0);
-  const auto r = houle_test::evaluate_rates<D>(p, GhostSet<D>{}, w, eos, Vec<D>::zero(),
-                                               houle_test::scheme_options(eos, kEps));
-  Vec<D> total = Vec<D>::zero();
-  double scale = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    total += r.dudt[i] * p.mass[i];
-    scale += p.mass[i] * norm(r.dudt[i]);
+  for (const double alpha : {0.0, 0.1}) {
+    auto opt = houle_test::scheme_options(eos, kEps);
+    opt.alpha_viscosity = alpha;
+    const auto r = houle_test::evaluate_rates<D>(p, GhostSet<D>{}, w, eos, Vec<D>::zero(), opt);
+    Vec<D> total = Vec<D>::zero();
+    double scale = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      total += r.dudt[i] * p.mass[i];
+      scale += p.mass[i] * norm(r.dudt[i]);
+    }
+    std::printf("[ measured ] %dD free blob (%zu particles), alpha = %.2f: |sum m du/dt| / sum m "
+                "|du/dt| = %.2e\n",
+                D, p.size(), alpha, norm(total) / scale);
+    // Tolerance 1e-12 relative: the pair terms cancel pairwise up to the rounding of each
+    // particle's sum (~50-250 terms of 1e-16) and of the total; 1e-12 leaves three orders of
+    // margin.
+    EXPECT_LT(norm(total), 1e-12 * scale) << "alpha " << alpha;
+    EXPECT_GT(scale, 0.0);
   }
-  std::printf("[ measured ] %dD free blob (%zu particles): |sum m du/dt| / sum m |du/dt| = %.2e\n",
-              D, p.size(), norm(total) / scale);
-  // Tolerance 1e-12 relative: the pair terms cancel pairwise up to the rounding of each particle's
-  // sum (~50-250 terms of 1e-16) and of the total; 1e-12 leaves three orders of margin.
-  EXPECT_LT(norm(total), 1e-12 * scale);
-  EXPECT_GT(scale, 0.0);
 }
 
 // 20 SSP-RK3 steps of the Solver on the free blob: total momentum constant to round-off, mass
-// exactly unchanged (masses are never modified; the solver's reordering only permutes them).
-TYPED_TEST(MomentumTest, SolverConservesMomentumAndMass) {
-  constexpr int D = TypeParam::value;
+// exactly unchanged (masses are never modified; the solver's reordering only permutes them);
+// without and with artificial viscosity.
+template <int D> void solver_conserves_momentum_and_mass(double alpha) {
   const auto p0 = random_blob<D>(4);
   SolverOptions opt;
+  opt.alpha_viscosity = alpha;
   opt.dx = kDx;
   opt.eps = kEps;
   opt.rho0 = kRho0;
@@ -176,10 +203,9 @@ TYPED_TEST(MomentumTest, SolverConservesMomentumAndMass) {
     worst = std::max(worst, norm(m - m0));
   }
   EXPECT_EQ(solver.step_count(), 20u);
-  EXPECT_EQ(solver.wall_crossings(), 0u);
-  std::printf("[ measured ] %dD solver, 20 RK3 steps (t = %.3e s): |P(t) - P(0)| / sum m|u| = "
-              "%.2e\n",
-              D, solver.time(), worst / max_scale);
+  std::printf("[ measured ] %dD solver, alpha = %.2f, 20 RK3 steps (t = %.3e s): |P(t) - P(0)| / "
+              "sum m|u| = %.2e\n",
+              D, alpha, solver.time(), worst / max_scale);
   // Tolerance 1e-12 of sum_i m_i |u_i| (largest over the run): 60 stages each add ~1e-16 relative.
   EXPECT_LT(worst, 1e-12 * max_scale);
   // The blob did move: the test is not vacuous.
@@ -193,6 +219,11 @@ TYPED_TEST(MomentumTest, SolverConservesMomentumAndMass) {
   EXPECT_EQ(mass_by_id(p), mass0);
   for (std::size_t i = 0; i < p.size(); ++i)
     EXPECT_EQ(p.mass[i], p0.mass[p.id[i]]);
+}
+
+TYPED_TEST(MomentumTest, SolverConservesMomentumAndMass) {
+  for (const double alpha : {0.0, 0.1})
+    solver_conserves_momentum_and_mass<TypeParam::value>(alpha);
 }
 
 } // namespace

@@ -84,11 +84,12 @@ TYPED_TEST(SphOperatorsTest, LinearPressureGradientRecoveredInBulk) {
               "form %.2e, symmetric form %.2e\n",
               D, bulk, worst_diff, worst_sym);
   ASSERT_GT(bulk, 100u);
-  // Tolerance 1 % (the requirement): the error is that of the lattice first moment (kernel test,
-  // ~1e-3); the symmetric form adds 2 P_i sum_j grad W V_j, zero by lattice symmetry up to
-  // round-off (~1e-16 P0 / (dx |grad P|) ~ 1e-11 relative).
-  EXPECT_LT(worst_diff, 1e-2);
-  EXPECT_LT(worst_sym, 1e-2);
+  // The error is that of the lattice first moment of the truncated kernel: measured 9.76e-4 (2D)
+  // and 4.54e-4 (3D) at 80c697a, allowed 2e-3 (the requirement is 1 %); the symmetric form adds
+  // 2 P_i sum_j grad W V_j, zero by lattice symmetry up to round-off (~1e-16 P0 / (dx |grad P|)
+  // ~ 1e-11 relative).
+  EXPECT_LT(worst_diff, 2e-3);
+  EXPECT_LT(worst_sym, 2e-3);
   // The two forms agree much more closely than either agrees with grad P: their difference is the
   // round-off of the symmetric cancellation.
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -119,8 +120,9 @@ TYPED_TEST(SphOperatorsTest, MomentumEquationRecoversPressureGradient) {
   std::printf("[ measured ] %dD momentum equation: worst relative error of -rho du/dt vs grad P "
               "%.2e\n",
               D, worst);
-  // Tolerance 1 %, as above (the EOS round trip adds ~1e-12 relative to P).
-  EXPECT_LT(worst, 1e-2);
+  // Measured as above (9.76e-4 in 2D, 4.54e-4 in 3D), allowed 2e-3 (the EOS round trip adds
+  // ~1e-12 relative to P).
+  EXPECT_LT(worst, 2e-3);
 }
 
 } // namespace

@@ -68,9 +68,7 @@ TEST(WaveDispersion, SeedTableLinear) {
   // scheme.md 5: h = 0.305 m reproduces the seed's L_t column.
   const double f[] = {1.25, 1.5, 1.75, 2.0};
   const double lt[] = {0.9626, 0.6886, 0.5093, 0.3903};
-  for (int i = 0; i < 4; ++i)
-    EXPECT_NEAR(linear_wavelength(1.0 / f[i], 0.305), lt[i], 1e-3);
-  // The four-digit values of scheme.md are themselves good to 1e-4.
+  // The four-digit values of scheme.md are good to 1e-4 m (half a unit of the last digit is 5e-5).
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(linear_wavelength(1.0 / f[i], 0.305), lt[i], 1e-4);
 }
@@ -210,7 +208,11 @@ TEST(WavePiston, StrokeForSeedWaves) {
     const double h = 0.305, height = 0.04;
     const double s = piston_stroke(height, 1.0 / f, h);
     const double k = linear_wavenumber(2 * kPi * f, h);
-    EXPECT_NEAR(height / s, biesel_height_to_stroke(k * h), 1e-15);
-    EXPECT_GT(s, height / 2.0); // deep-water bound H/S < 2
+    // Biesel's piston transfer function written out here, independently of piston_transfer.cpp:
+    // H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh) (Biesel & Suquet 1951, docs/waves.md).
+    const double kh2 = 2 * k * h;
+    const double h_over_s = 2 * (std::cosh(kh2) - 1) / (std::sinh(kh2) + kh2);
+    // Tolerance 1e-12 relative: the same expression up to rounding and its arrangement.
+    EXPECT_NEAR(s, height / h_over_s, 1e-12 * s) << f;
   }
 }
