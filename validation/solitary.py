@@ -44,9 +44,13 @@ QUICK_WALL_X = 2.5  # the quick flume: 25 h, 12 h of gauges clear of the reflect
 # Targets of the issue (propagation for A/h <= 0.3, run-up for A/h <= 0.4) at the validation
 # resolution, and the looser ones of the quick check (same resolution, one wave).
 TARGETS = dict(loss=0.03, celerity=0.01, rms=0.05, runup=0.05)
-# Quick: regression bounds at h/dx = 10 in the 25 h flume (docs/validation/solitary.md: the full
-# run at A/h = 0.3 gives a loss of 4.9 %, -1.1 % celerity, 3.2 % RMS and -5.3 % run-up there).
-QUICK_TARGETS = dict(loss=0.08, celerity=0.02, rms=0.05, runup=0.08)
+# Quick: regression bounds at h/dx = 10 in the 25 h flume (docs/validation/solitary.md; the full
+# run at A/h = 0.3, in its 33 h flume, gives a loss of 4.9 %, -1.1 % celerity, 3.2 % RMS and
+# -5.3 % run-up). Measured in the quick run, the same to the digits below at b43f961 and 80c697a:
+# loss 5.76 %, allowed < 8 %; celerity -1.35 %, allowed |.| < 2 %; profile RMS 2.66 %, allowed
+# < 4 % (was 5 %); run-up -3.70 %, allowed |.| < 5 % (was 8 %): each about 1.4 to 1.5 times the
+# measured figure.
+QUICK_TARGETS = dict(loss=0.08, celerity=0.02, rms=0.04, runup=0.05)
 
 
 def goring(A, h, g=G):
@@ -211,24 +215,45 @@ def pct(x):
 
 
 def check(rows, targets, quick):
-    """(failures, lines): the targets of the issue applied to each row."""
+    """(failures, lines): the targets of the issue applied to each row, the last line counting the
+    checks made. A check that a row is due (propagation for A/h <= 0.3, run-up for A/h <= 0.4) but
+    whose figure the analysis did not give (no crest at the used gauges, no run-up) is a failure,
+    "no result", never dropped; no row, or no check made at all, is a failure too."""
     fails, lines = [], []
+    made = passed = 0
+    if not rows:
+        fails.append("no run analysed: no check made")
     for r in rows:
         e = r["eps"]
-        p = r["prop"]
+        p = r["prop"] or {}
+        u = r["runup"] or {}
         tests = []
         if e <= 0.3 + 1e-9:
-            tests += [("amplitude loss over 20 h", p["amplitude_loss"], targets["loss"], True),
-                      ("celerity vs sqrt(g(h+A))", p["celerity_error"], targets["celerity"], False),
-                      ("profile RMS (max over gauges) / A", p["profile_rms_max"], targets["rms"], True)]
-        if e <= 0.4 + 1e-9 and r["runup"]:
-            tests.append(("run-up vs Su & Mirie", r["runup"]["error"], targets["runup"], False))
+            tests += [("amplitude loss over 20 h", p.get("amplitude_loss"), targets["loss"], True),
+                      ("celerity vs sqrt(g(h+A))", p.get("celerity_error"), targets["celerity"], False),
+                      ("profile RMS (max over gauges) / A", p.get("profile_rms_max"), targets["rms"], True)]
+        if e <= 0.4 + 1e-9:
+            tests.append(("run-up vs Su & Mirie", u.get("error"), targets["runup"], False))
+        if not tests:
+            lines.append(f"A/h = {e:.2f}: no target at this height (propagation: A/h <= 0.3, "
+                         f"run-up: A/h <= 0.4)")
         for name, v, tol, one_sided in tests:
-            ok = v is not None and (v < tol if one_sided else abs(v) < tol)
-            lines.append(f"A/h = {e:.2f}: {name} = {pct(v)}, target {'<' if one_sided else '|.| <'} "
-                         f"{100 * tol:.0f} %: {'ok' if ok else 'MISSED'}")
+            made += 1
+            target = f"target {'<' if one_sided else '|.| <'} {100 * tol:.1f} %"
+            if v is None or not math.isfinite(v):
+                lines.append(f"A/h = {e:.2f}: {name}: no result (the analysis gave none), {target}: "
+                             f"MISSED")
+                fails.append(lines[-1])
+                continue
+            ok = v < tol if one_sided else abs(v) < tol
+            passed += ok
+            lines.append(f"A/h = {e:.2f}: {name} = {pct(v)}, {target}: {'ok' if ok else 'MISSED'}")
             if not ok:
                 fails.append(lines[-1])
+    if rows and not made:
+        fails.append("no check made: the targets apply to A/h <= 0.4 only")
+    lines.append(f"{made} checks made, " + ("all passed" if made and passed == made
+                                             else f"{passed} passed"))
     return fails, lines
 
 
@@ -550,8 +575,11 @@ def main():
         plots(results, out, mode)
     print("\n".join(lines))
     print(f"table: {out / 'table.md'}; {time.time() - t_all:.0f} s in all")
+    for f in fails:
+        if f not in lines:  # no run, no check: not among the lines of the checks
+            print(f)
     if fails and not args.no_check:
-        print(f"{len(fails)} target(s) missed", file=sys.stderr)
+        print(f"{len(fails)} target(s) missed or not checked", file=sys.stderr)
         return 1
     return 0
 
