@@ -54,6 +54,13 @@ S_STEADY = 0.25   # probes with s / L >= S_STEADY are past the start-up transien
 S_END = 0.5       # t_end = S_END L / V0
 S_FIT = 4.0       # the fit P = C_inf + A dx / s uses the probes with s >= S_FIT dx
 GAP = 0.0         # initial gap between the tip and the wall, in dx
+# The apex of the triangle is lowered by this fraction of dx, so that the lattice points lying on
+# the front face (at 45 deg the lattice's diagonal, z = -x) are left out whatever the rounding of
+# the point-in-polygon test. Exactly on the face, each point's inclusion was decided by the last
+# bit of that test: 1, 10, 1 and 15 of the 30, 45, 60 and 90 diagonal points were water in the
+# sweep, 2 of 40 in the quick run (1 of 40 with the same test evaluated in plain double precision
+# in Python, 4 or 9 with L changed in the 13th digit), and the mean peak moved by up to 13 %.
+FACE_NUDGE = 1e-6
 # Tolerances of the quick check (make test): stated in docs/validation/triangular-jet.md.
 QUICK_STD = 0.15        # std / mean of the peaks past the transient
 QUICK_MOMENTUM = 0.01   # |impulse - momentum loss| / momentum loss
@@ -87,7 +94,8 @@ def layout(alpha, n, c0f):
     # Samples: 20 per contact-passage of one dx, but not below the step size scale.
     dt_sample = max(dx / (V0 * t) / 20.0, 0.05 * dx / (c0f * V0))
     gap = GAP * dx
-    return dict(alpha=alpha, n=n, c0f=c0f, tan=t, dx=dx, height=height, probes=probes,
+    return dict(alpha=alpha, n=n, c0f=c0f, tan=t, dx=dx, height=height,
+                apex=height - FACE_NUDGE * dx, probes=probes,
                 line=line, t_end=S_END * L / V0 + gap / V0, dt_sample=dt_sample, c0=c0f * V0,
                 gap=gap)
 
@@ -120,7 +128,7 @@ def write_case(lay, path, gravity):
         "",
         "[[fluid]]",
         'type = "polygon"',
-        f"vertices = [[{-L - g0!r}, 0.0], [{-g0!r}, 0.0], [{-L - g0!r}, {h!r}]]",
+        f"vertices = [[{-L - g0!r}, 0.0], [{-g0!r}, 0.0], [{-L - g0!r}, {lay['apex']!r}]]",
         f"velocity = [{V0!r}, 0.0]",
         "hydrostatic = false",
         "",
