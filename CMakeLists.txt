@@ -91,7 +91,8 @@ if(HOULE_BUILD_TESTS)
       --houle $<TARGET_FILE:houle> --out ${CMAKE_BINARY_DIR}/validation/solitary-quick)
   set_tests_properties(validate_solitary_quick PROPERTIES TIMEOUT 1800)
   # Quick triangular-jet validation (docs/validation/triangular-jet.md): one angle, coarse; it
-  # asserts the self-similarity of the wall pressure peaks and the wall impulse = momentum loss.
+  # checks the scatter of the wall pressure peaks, wall impulse = momentum loss, the peak against the
+  # water-hammer pressure and a regression band on it.
   add_test(NAME validation.triangular_jet_quick
     COMMAND $<TARGET_FILE:houle> validate triangular-jet --quick
       --out ${CMAKE_BINARY_DIR}/validation/triangular-jet-quick)

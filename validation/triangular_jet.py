@@ -61,9 +61,27 @@ GAP = 0.0         # initial gap between the tip and the wall, in dx
 # sweep, 2 of 40 in the quick run (1 of 40 with the same test evaluated in plain double precision
 # in Python, 4 or 9 with L changed in the 13th digit), and the mean peak moved by up to 13 %.
 FACE_NUDGE = 1e-6
-# Tolerances of the quick check (make test): stated in docs/validation/triangular-jet.md.
-QUICK_STD = 0.15        # std / mean of the peaks past the transient
-QUICK_MOMENTUM = 0.01   # |impulse - momentum loss| / momentum loss
+# Tolerances of the quick check (make test; alpha = 45 deg, L/dx = 40, c0 = 20 V0), stated in
+# docs/validation/triangular-jet.md. Measured with the houle of 80c697a and FACE_NUDGE.
+# std / mean of the peaks past the transient: measured 8.7 % (14.5 % before FACE_NUDGE, when two
+# diagonal points were water); allowed 15 %.
+QUICK_STD = 0.15
+# |impulse - momentum loss| / momentum loss, an identity to round-off (docs/wall-forces.md; the unit
+# test of the same identity uses 1e-9): measured 9.6e-14 (9.4e-14 to 1.1e-13 with c0 or L changed
+# in the 13th digit), at most 3.4e-13 over the sweep of the doc; allowed 1e-11, 30 times the
+# largest. The former 1 % let through a momentum loss taken one force sample early (0.3 %).
+QUICK_MOMENTUM = 1e-11
+# Peak wall pressure below the water-hammer pressure rho c0 V0 (a physical bound: the pressure of a
+# weakly compressible jet stopped dead), for the largest raw sample of every wall probe, the peak
+# probes and the line: measured 6.09 rho V0^2 (probe w001, t = 3.9 ms; 11.6 before FACE_NUDGE),
+# allowed 20 rho V0^2 (c0 = 20 V0).
+# Regression band (not a theory bound): the mean smoothed peak past the transient, cp_mean,
+# measured 2.3821 rho V0^2, the same to 5e-14 (relative) with c0 or L changed in the 13th digit
+# or on 2 threads; allowed 2.382 +- 3 %, outside of which a 10 % change of the peaks falls. It is
+# made for the default quick case only (QUICK_BAND_CASE).
+QUICK_CP_MEAN = 2.382
+QUICK_CP_BAND = 0.03
+QUICK_BAND_CASE = dict(alpha=45, n=40, c0_factor=20.0, L=0.1, s_end=0.5, gap=0.0, gravity=False)
 
 
 def wagner(alpha_deg):
@@ -225,6 +243,10 @@ def analyze(lay, out):
     f_pressure = np.trapz(pz, zs, axis=0) + pz[0] * zs[0]
     ft = fo["time"]
     f_ghost = np.interp(t, ft, -fo["wall_fx"])
+    # The largest raw sample of every wall probe (peak probes and line), for the water-hammer bound.
+    wall_probes = [name for name, _, _ in lay["probes"]] + [name for name, _ in lay["line"]]
+    p_max = {name: float(np.max(pr[name])) for name in wall_probes}
+    p_wall_max_probe = max(p_max, key=p_max.get)
     imp_pressure = float(np.trapz(f_pressure, t))
     imp_ghost_sampled = float(np.trapz(f_ghost, t))
     return dict(
@@ -238,6 +260,7 @@ def analyze(lay, out):
         bottom_impulse_x=float(imp_bottom), momentum_error=momentum_error,
         safeguard_share=float(kick_wall / imp_wall), momentum_error_ghosts=momentum_error_ghosts,
         pressure_impulse=imp_pressure, pressure_impulse_ratio=imp_pressure / imp_ghost_sampled,
+        p_wall_max=p_max[p_wall_max_probe], p_wall_max_probe=p_wall_max_probe,
         t_end=lay["t_end"])
 
 
@@ -460,6 +483,7 @@ def main():
 
     out.mkdir(parents=True, exist_ok=True)
     results = []
+    missing = []
     for a, n, c in plan:
         lay = layout(a, n, c)
         name = run_name(a, n, c)
@@ -472,7 +496,10 @@ def main():
                 wall = run(args.houle, case, rdir, args.threads)
                 print(f"  {name}: {wall:.0f} s", flush=True)
         if not (rdir / "run.json").exists():
-            print(f"  {name}: no results, skipped", flush=True)
+            # A run of the plan without its result fails the driver (after the others are
+            # tabulated), so that a check cannot pass on fewer runs than it was asked for.
+            print(f"  {name}: NO RESULT: {rdir / 'run.json'} is missing", flush=True)
+            missing.append(name)
             continue
         r = analyze(lay, rdir)
         results.append(r)
@@ -501,20 +528,56 @@ def main():
     (out / "summary.json").write_text(json.dumps(results, indent=1) + "\n")
     print((out / "table.md").read_text())
 
+    failed = [f"run {name}: no result (run.json missing in {runs_dir / name})" for name in missing]
+    made = passed = 0
     if args.quick:
-        bad = []
+        if not results:
+            failed.append("no run analysed: no check could be made")
+        case = dict(L=L, s_end=S_END, gap=GAP, gravity=args.gravity)
         for r in results:
-            if r["cp_std"] > QUICK_STD:
-                bad.append(f"alpha {r['alpha']}: scatter of the peaks (std/mean) "
-                           f"{100 * r['cp_std']:.1f} % > {100 * QUICK_STD:.0f} %")
-            if abs(r["momentum_error"]) > QUICK_MOMENTUM:
-                bad.append(f"alpha {r['alpha']}: momentum error {100 * r['momentum_error']:.3f} % "
-                           f"> {100 * QUICK_MOMENTUM:.0f} %")
-        if bad:
-            print("FAILED:\n  " + "\n  ".join(bad))
-            return 1
-        print("quick check passed: self-similarity and momentum within tolerance")
+            for text, ok in quick_checks(r, case):
+                made += 1
+                passed += ok
+                print(f"  {'ok' if ok else 'FAILED'}: {text}")
+                if not ok:
+                    failed.append(text)
+        print(f"quick check: {made} checks made, "
+              + ("all passed" if made and passed == made else f"{passed} passed"))
+    else:
+        print(f"{len(results)} of {len(plan)} runs analysed (the sweep makes no pass/fail check)")
+    if failed:
+        print(f"FAILED ({len(failed)}):\n  " + "\n  ".join(failed))
+        return 1
     return 0
+
+
+def quick_checks(r, case):
+    """[(text, ok)]: the checks of the quick mode on one analysed run (the tolerances above)."""
+    tag = f"alpha {r['alpha']}, L/dx {r['n']}, c0 {r['c0_factor']:g} V0"
+    q = RHO0 * V0 ** 2
+    c0 = r["c0_factor"] * V0
+    hammer = RHO0 * c0 * V0
+    checks = [
+        (f"{tag}: scatter of the peaks (std/mean) {100 * r['cp_std']:.1f} % <= "
+         f"{100 * QUICK_STD:.0f} %", r["cp_std"] <= QUICK_STD),
+        (f"{tag}: momentum error |impulse - loss| / loss {abs(r['momentum_error']):.2e} <= "
+         f"{QUICK_MOMENTUM:.0e}", abs(r["momentum_error"]) <= QUICK_MOMENTUM),
+        (f"{tag}: largest wall pressure {r['p_wall_max'] / q:.2f} rho V0^2 (probe "
+         f"{r['p_wall_max_probe']}) < water hammer rho c0 V0 = {hammer / q:.1f} rho V0^2",
+         r["p_wall_max"] < hammer),
+    ]
+    this = dict(alpha=r["alpha"], n=r["n"], c0_factor=r["c0_factor"], **case)
+    if this == QUICK_BAND_CASE:
+        lo, hi = QUICK_CP_MEAN * (1 - QUICK_CP_BAND), QUICK_CP_MEAN * (1 + QUICK_CP_BAND)
+        checks.append((f"{tag}: mean peak past the transient {r['cp_mean']:.4f} rho V0^2 in the "
+                       f"regression band {QUICK_CP_MEAN} +- {100 * QUICK_CP_BAND:.0f} % "
+                       f"[{lo:.3f}, {hi:.3f}]", lo <= r["cp_mean"] <= hi))
+    else:
+        print(f"  (regression band of the mean peak not made: it was measured for "
+              f"{QUICK_BAND_CASE}, this run is {this})")
+    print(f"  (Wagner's flat-impact estimate at {r['alpha']} deg, valid near 90 deg only: "
+          f"{wagner(r['alpha']):.2f} rho V0^2; mean peak {r['cp_mean']:.2f})")
+    return checks
 
 
 if __name__ == "__main__":
