@@ -28,6 +28,43 @@ from houle_vtu import pvtu_pieces, read_piece, read_vtu, snapshots  # scripts/ i
 from mpi_launch import add_mpiexec_option, mpi_env, mpirun
 
 
+# --expect-balance-gain: the effect of the last rebalance of a run on several processes
+# (run.json "decomposition" / "rebalance_effect": the imbalance that triggered it, the one its cost
+# histogram expected, the one measured at the next check).
+# 1. The histogram's prediction: |measured - expected| <= BALANCE_PREDICTION_TOLERANCE. The
+#    histogram weighs each particle by its process's mean cost per particle and the particles move
+#    until the next check, so the measured imbalance comes out above the expected one.
+#    mpi.piston_block_2d_rebalanced (320 steps, a check every 10): measured 1.069 against 1.007
+#    expected on 2 processes (+0.062), 1.056 against 1.009 on 3 (+0.047); over the last rebalances
+#    of 8 runs of the same case of 200 to 400 steps, on 2 and on 3 processes, +0.001 to +0.084.
+#    Allowed 0.10.
+BALANCE_PREDICTION_TOLERANCE = 0.10
+# 2. The gain: the share of the excess imbalance the rebalance removed,
+#    (before - measured) / (before - 1), at least MIN_BALANCE_GAIN. Regression band, not a
+#    theory bound: mpi.piston_block_2d_rebalanced measured 0.34 on 2 processes (1.105 -> 1.069)
+#    and 0.70 on 3 (1.189 -> 1.056) at 80c697a; 0.34 to 0.97 and 0.54 to 0.77 over the 8 runs
+#    above. Required >= 0.25.
+MIN_BALANCE_GAIN = 0.25
+
+
+def balance_gain_problems(effect, tolerance, min_gain):
+    """What is wrong with the effect of the last rebalance (rules above): a list of lines, empty
+    when both checks hold; the figures are printed by the caller."""
+    if not effect:
+        return ["no check followed a rebalance, its effect is not tested"]
+    before, expected, measured = effect["imbalance_before"], effect["expected"], effect["measured"]
+    problems = []
+    if not abs(measured - expected) <= tolerance:
+        problems.append(f"FAIL: the imbalance measured after the last rebalance, {measured:.3f}, "
+                        f"is {measured - expected:+.3f} from the {expected:.3f} its histogram "
+                        f"expected (allowed +-{tolerance:g})")
+    gain = (before - measured) / (before - 1.0) if before > 1.0 else float("nan")
+    if not gain >= min_gain:
+        problems.append(f"FAIL: the last rebalance removed {gain:.2f} of the excess imbalance "
+                        f"({before:.3f} -> {measured:.3f}); at least {min_gain:g} required")
+    return problems
+
+
 def last_snapshot(out):
     return read_vtu(snapshots(out)[-1][1])
 
@@ -173,7 +210,15 @@ def main():
                     help="fail unless every run on several processes rebalanced its slabs")
     ap.add_argument("--expect-balance-gain", action="store_true",
                     help="fail unless, on several processes, the imbalance measured after the "
-                         "last rebalance is below the one that triggered it")
+                         "last rebalance is within --balance-tolerance of the one its histogram "
+                         "expected and it removed at least --min-balance-gain of the excess "
+                         "imbalance that triggered it")
+    ap.add_argument("--balance-tolerance", type=float, default=BALANCE_PREDICTION_TOLERANCE,
+                    help="largest |measured - expected| imbalance after the last rebalance "
+                         "(default %(default)s, measured on mpi.piston_block_2d_rebalanced)")
+    ap.add_argument("--min-balance-gain", type=float, default=MIN_BALANCE_GAIN,
+                    help="smallest (before - measured) / (before - 1) of the last rebalance "
+                         "(default %(default)s, a regression band of mpi.piston_block_2d_rebalanced)")
     ap.add_argument("--expect-empty-start", action="store_true",
                     help="fail unless a process of the largest number owns no particle at t = 0")
     args = ap.parse_args()
@@ -253,13 +298,16 @@ def main():
                 print(f"  np {n}: the slabs were never rebalanced, the test does not test it")
                 failed = True
         if args.expect_balance_gain and n > 1:
-            d = decomposition
-            if not d.get("rebalance_effect"):
-                print(f"  np {n}: no check followed a rebalance, its effect is not tested")
-                failed = True
-            elif not d["rebalance_effect"]["measured"] < d["rebalance_effect"]["imbalance_before"]:
-                print(f"  np {n}: FAIL: rebalancing did not lower the imbalance")
-                failed = True
+            e = decomposition.get("rebalance_effect")
+            problems = balance_gain_problems(e, args.balance_tolerance, args.min_balance_gain)
+            for p in problems:
+                print(f"  np {n}: {p}")
+            if e and not problems:
+                print(f"  np {n}: last rebalance: measured - expected "
+                      f"{e['measured'] - e['expected']:+.3f} (allowed +-{args.balance_tolerance:g}), "
+                      f"excess imbalance removed {(e['imbalance_before'] - e['measured']) / (e['imbalance_before'] - 1):.2f}"
+                      f" (at least {args.min_balance_gain:g}): ok")
+            failed = failed or bool(problems)
         if args.expect_empty_start and n == max(args.processes) and n > 1:
             # The pieces of the first snapshot: one per process, as it owned them at t = 0.
             start = [len(read_piece(q)["id"]) for q in pvtu_pieces(snapshots(out)[0][1])]
