@@ -103,12 +103,20 @@ if(HOULE_BUILD_TESTS)
       --houle $<TARGET_FILE:houle>)
   set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120)
   # A tiny end-to-end study: two coarse runs of cases/focused_wall_2d.toml at once, analysed and
-  # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails.
+  # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails or a check of
+  # validation/focused.py's check_study() does not hold (one table row per grid point, study.csv
+  # = study.md, the focus distance and time given to the paddle, the impact found, the peak
+  # pressure below the water-hammer bound).
   add_test(NAME validation.focused_study_tiny
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/focused.py
       --study ${CMAKE_SOURCE_DIR}/tests/studies/focused_tiny.toml --houle $<TARGET_FILE:houle>
       --out ${CMAKE_BINARY_DIR}/validation/focused-study-tiny)
   set_tests_properties(validation.focused_study_tiny PROPERTIES TIMEOUT 600)
+  # The breaking rules of validation/focused.py (overturned columns, the impact type) on synthetic
+  # inputs whose answer is known (scripts/test_focused_breaking.py).
+  add_test(NAME validation.focused_breaking
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_focused_breaking.py)
+  set_tests_properties(validation.focused_breaking PROPERTIES TIMEOUT 60)
   # Parallel runs against the serial run, particle by particle (docs/cluster.md).
   if(MPI_CXX_FOUND)
     function(houle_mpi_test case)

@@ -431,6 +431,7 @@ def study(a):
     runs = []
     for tag, point in st.runs():
         sets = list(st.sets) + [f"{k}={toml_value(v)}" for k, v in point.items()]
+        x_f = t_f = None
         if i_pad is not None:
             m = base["wall"][i_pad]["motion"]
             pre = f"wall.{i_pad}.motion."
@@ -443,7 +444,9 @@ def study(a):
                     t_f = math.ceil((earliest_focus_time(heights, depth, x_f) + st.focus_margin) * 100) / 100
                 sets.append(f"{pre}focus_time={t_f}")
         sets.append("output.forces=true")
-        runs.append(dict(tag=tag, point=point, sets=sets))
+        # x_f, t_f: what the paddle is asked for, checked against the run's case by check_study()
+        runs.append(dict(tag=tag, point=point, sets=sets, focus_distance=x_f,
+                         focus_time=t_f if st.focus_time is not None else None))
 
     # Every case first: a bad grid value stops the study before anything is written.
     for r in runs:
@@ -562,7 +565,94 @@ def study(a):
     fig.savefig(out / "peak_pressure_vs_focus.png", dpi=110)
     plt.close(fig)
     print("\n".join(md))
-    return 0 if all("result" in d for d in done) else 1
+    failures = check_study(st, runs, done, out, i_pad, head)
+    return 0 if all("result" in d for d in done) and not failures else 1
+
+
+# The bound of check_study() on every peak wall pressure: the water-hammer pressure rho c0 U of
+# the fastest water the case can make, U = 2 sqrt(g (h + sum of the heights)), twice the long-wave
+# speed of the merged hump (the jet of a plunging breaker moves at up to about twice the crest's
+# speed). Shipped case h = 0.1 m, heights 0.03 + 0.035 + 0.04 m, c0 = 9.9 m/s: 28.1 kPa =
+# 28.6 rho g h (26.4 rho g h for the study's heights 0.02 + 0.025 + 0.03 m); measured peaks 1.9 to
+# 6.7 rho g h (the study of docs/validation/solitary.md, dx = 0.01 m), 2.17 and 2.28 rho g h (the
+# tiny study, tests/studies/focused_tiny.toml, dx = 0.02 m).
+JET_OVER_CELERITY = 2.0
+
+
+def check_study(st, runs, done, out, i_pad, head):
+    """Checks of a finished study (each printed; returns the number that failed, 0 when every one
+    passed): study.csv and study.md hold one row per grid point, in the order of the grid, with its
+    values, and the same cells; every run was analysed; its case is the one asked for (the grid's
+    values, the focus distance and focus time given to the paddle); the analysis found the impact
+    (the peak wall pressure on a submerged probe and above the still-water pressure there, a
+    run-up above the still level, a peak force above the still-water force); the peak pressure is
+    below the water-hammer bound above (JET_OVER_CELERITY)."""
+    import csv
+    import tomllib
+
+    from houle_study import toml_value
+
+    made, failed = 0, 0
+
+    def check(ok, what):
+        nonlocal made, failed
+        made += 1
+        failed += 0 if ok else 1
+        print(f"  {'ok  ' if ok else 'FAIL'} {what}")
+
+    print("checks:")
+    keys = list(st.grid)
+    expected = [[toml_value(r["point"][k]) for k in keys] for r in runs]
+    with open(out / "study.csv", newline="") as fh:
+        csv_rows = list(csv.reader(fh))
+    md_rows = [[c.strip() for c in line.strip()[1:-1].split("|")]
+               for line in (out / "study.md").read_text().splitlines()
+               if line.startswith("|") and not line.startswith("|---")]
+    check(csv_rows[:1] == [head] and md_rows[:1] == [head],
+          "study.csv and study.md: the header names the table's columns")
+    csv_rows, md_rows = csv_rows[1:], md_rows[1:]
+    check([row[:len(keys)] for row in csv_rows] == expected,
+          f"study.csv: {len(csv_rows)} rows, the {len(expected)} grid points in the grid's order")
+    check(md_rows == csv_rows, f"study.md: the same {len(md_rows)} rows as study.csv, cell by cell")
+    for r, d in zip(runs, done):
+        tag = r["tag"]
+        res = d.get("result")
+        check(res is not None, f"{tag}: analysed ({d.get('error', 'ok')})")
+        if res is None:
+            continue
+        case = tomllib.loads((out / "runs" / tag / "used-parameters.toml").read_text())
+        for k, v in r["point"].items():
+            got = case
+            for part in k.split("."):
+                got = got[int(part)] if isinstance(got, list) else got.get(part)
+            check(got == v, f"{tag}: the run's case has {k} = {toml_value(got)} (grid: {toml_value(v)})")
+        if i_pad is not None:
+            m = case["wall"][i_pad]["motion"]
+            check(m["focus_distance"] == r["focus_distance"] == res["focus_distance"],
+                  f"{tag}: focus distance {m['focus_distance']} m in the run and its analysis "
+                  f"(asked {r['focus_distance']} m)")
+            if r["focus_time"] is not None:
+                check(m["focus_time"] == r["focus_time"],
+                      f"{tag}: focus time {m['focus_time']} s in the run (asked {r['focus_time']} s)")
+        rgh = RHO * G * res["h"]
+        p, z = res["peak_pressure"], res["peak_pressure_z"]
+        still = RHO * G * (res["level"] - z)
+        check(math.isfinite(p) and p > still,
+              f"{tag}: impact found: peak wall pressure {p:.0f} Pa on a submerged probe at "
+              f"z = {z:.3f} m, above its still-water pressure {still:.0f} Pa")
+        check(res["runup"] > 0, f"{tag}: impact found: run-up {res['runup']:.4f} m above the still level")
+        f = res["force"]
+        check(f is not None and f["peak"] > f["still_theory"],
+              f"{tag}: impact found: peak force "
+              + (f"{f['peak']:.1f} N/m above the still-water force {f['still_theory']:.1f} N/m"
+                 if f else "missing (no forces.csv)"))
+        c0 = case["simulation"]["c0"]
+        u = JET_OVER_CELERITY * math.sqrt(G * (res["h"] + sum(res["heights"])))
+        bound = RHO * c0 * u
+        check(p < bound, f"{tag}: peak pressure {p / rgh:.2f} rho g h below the water-hammer "
+                         f"pressure rho c0 U = {bound / rgh:.1f} rho g h (U = {u:.2f} m/s)")
+    print(f"{made} checks made, {failed} failed")
+    return failed
 
 
 def main():
