@@ -303,10 +303,10 @@ def main():
             for p in problems:
                 print(f"  np {n}: {p}")
             if e and not problems:
+                gain = (e["imbalance_before"] - e["measured"]) / (e["imbalance_before"] - 1)
                 print(f"  np {n}: last rebalance: measured - expected "
                       f"{e['measured'] - e['expected']:+.3f} (allowed +-{args.balance_tolerance:g}), "
-                      f"excess imbalance removed {(e['imbalance_before'] - e['measured']) / (e['imbalance_before'] - 1):.2f}"
-                      f" (at least {args.min_balance_gain:g}): ok")
+                      f"excess imbalance removed {gain:.2f} (at least {args.min_balance_gain:g}): ok")
             failed = failed or bool(problems)
         if args.expect_empty_start and n == max(args.processes) and n > 1:
             # The pieces of the first snapshot: one per process, as it owned them at t = 0.
