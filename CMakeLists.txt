@@ -84,6 +84,13 @@ if(HOULE_BUILD_TESTS)
     COMMAND $<TARGET_FILE:houle> validate wave-flume --quick --threads 1
       --out ${CMAKE_BINARY_DIR}/validation/wave-flume-quick)
   set_tests_properties(validation.wave_flume_quick PROPERTIES TIMEOUT 1200 COST 1000)
+  # The damping zone's reflection (docs/validation/wave-flume.md): the quick mode's wave and dx on
+  # a working section of 2 L, run until the reflected window holds 3 periods; fails unless K_r
+  # (Mansard & Funke) < 5 %. 154 s of CPU on one thread (290 s of wall time on a shared machine).
+  add_test(NAME validation.wave_flume_reflection
+    COMMAND $<TARGET_FILE:houle> validate wave-flume --reflection-check --threads 1
+      --out ${CMAKE_BINARY_DIR}/validation/wave-flume-reflection)
+  set_tests_properties(validation.wave_flume_reflection PROPERTIES TIMEOUT 1200 COST 900)
   # Quick solitary-wave validation (docs/validation/solitary.md): one run of
   # cases/solitary_wall_2d.toml on one thread; exits non-zero when a target is missed.
   add_test(NAME validate_solitary_quick

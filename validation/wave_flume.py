@@ -6,12 +6,14 @@ For each frequency the driver
   1. writes results/wave-flume[/quick]/cases/flume_fX.XX.toml: cases/wave_flume_2d.toml with its
      gauges replaced by gauges every L/8 of the linear wavelength L of that frequency;
   2. runs `houle run CASE --set ...` with the flume scaled by L (damping from x_d = 2 h + 3 L,
-     one wavelength long, end wall at x_d + L), the paddle's period, a 2-period ramp, dx and t_end;
+     2 h + 2 L in the reflection check, one wavelength long, end wall at x_d + L), the paddle's
+     period, a 2-period ramp, dx and t_end;
   3. runs `houle analyze-waves RUN --period T --depth h --amplitude a` (wave-analysis.json);
 then writes table.md, summary.json and the figures (*.png) in the results folder.
 
     /usr/bin/python3 validation/wave_flume.py            # full: dx = 0.0125 m, long enough for K_r
     /usr/bin/python3 validation/wave_flume.py --quick    # dx = 0.025 m, incident window only
+    /usr/bin/python3 validation/wave_flume.py --reflection-check   # dx = 0.025 m, K_r of the zone
     make validate-wave-flume [WAVE_FLUME_ARGS="--quick"]
 
 Options: --houle PATH (default build/houle), --freqs 1.5 2.0, --threads N, --dx, --analyze-only
@@ -52,6 +54,20 @@ TARGETS_FULL = dict(wavelength=0.015, amplitude=0.10, reflection=0.05, decay=0.0
 # wavelength; the standing-wave test shows the first-order numerical damping behind the decay),
 # and no reflection (its record stops before the reflected wave is steady).
 TARGETS_QUICK = dict(wavelength=0.03, amplitude=0.15, reflection=None, decay=0.08)
+# The reflection check (--reflection-check): the quick mode's resolution and wave, a working
+# section of 2 L instead of 3 (the shortest that leaves the phase slope 4 used gauges, so that
+# K_r is computed with the measured k), run until the reflected window holds 3 periods. It asserts
+# the full mode's K_r target (scheme.md 5: the damping zone reflects less than 5 %); the
+# wavelength and amplitude bounds of the quick mode make sure K_r is read on the intended wave
+# (the decay is not fitted well over 4 gauges and is not checked). Measured at 80c697a: K_r 0.013
+# (Mansard & Funke; Goda & Suzuki median 0.037; pre-reflection noise floor 0.001), wavelength
+# +0.6 % against L_t3(a_meas), amplitude 0.926 a; the full mode's layout at this dx gave K_r 0.018
+# (docs/validation/wave-flume.md, resolution study). A damping zone 0.1 m long (L/10) gives
+# K_r 0.52, one of 0.025 m without relaxation 0.80. Allowed: K_r < 0.05 (the target).
+TARGETS_REFLECTION = dict(wavelength=0.03, amplitude=0.15, reflection=0.05, decay=None)
+REFLECTION_FREQS = [1.25]
+# Working section (from 2 h to the damping zone) in wavelengths, per mode.
+WORKING_WAVELENGTHS = dict(full=3.0, quick=3.0, reflection=2.0)
 RAMP_PERIODS = 2.0
 MARGIN_PERIODS = 1.0
 # The seed's Figure 2 (scheme.md 5): f -> (L_s, L_t, L_t3, (L_s-L_t)/L_t, (L_s-L_t3)/L_t3, a/L_s)
@@ -82,13 +98,14 @@ def group_velocity(k, h, g=G):
     return 0.5 * c * (1.0 + 2.0 * k * h / math.sinh(2.0 * k * h))
 
 
-def layout(f, dx, quick):
-    """The flume of frequency f, scaled with its linear wavelength (see the module docstring)."""
+def layout(f, dx, mode):
+    """The flume of frequency f, scaled with its linear wavelength (see the module docstring);
+    mode is "full", "quick" or "reflection"."""
     T = 1.0 / f
     k = linear_k(2 * math.pi * f, DEPTH)
     L = 2 * math.pi / k
     cg = group_velocity(k, DEPTH)
-    x_d = 2 * DEPTH + 3 * L
+    x_d = 2 * DEPTH + WORKING_WAVELENGTHS[mode] * L
     step = 0.025  # the end wall on a multiple of the coarse dx (and of dx/2, dx/4)
     x_e = math.ceil((x_d + L) / step) * step
     gauges = []
@@ -98,7 +115,7 @@ def layout(f, dx, quick):
         i += 1
     t_r = RAMP_PERIODS * T
     m = MARGIN_PERIODS * T
-    if quick:
+    if mode == "quick":
         # Incident windows only, down to the end of that of the gauge 1.5 L beyond the first used
         # one (x = 2 h): the profile of the zero-crossing estimate then still has a window, and
         # every used gauge keeps at least that much; no reflected window.
@@ -160,24 +177,29 @@ def kr_of(refl):
 
 
 def check_targets(rows, targets):
-    """Prints one line per frequency and target; returns the list of misses."""
-    misses = []
+    """Prints one line per frequency and target (a target of None is not checked); returns the
+    number of checks made and the list of misses. A figure the analysis could not make counts as
+    a miss, and so does a K_r that is only the pre-reflection noise floor (no reflected window)."""
+    misses, made = [], 0
     for r in rows:
         checks = [("wavelength vs L_t3(a_meas)", r["err_t3m"], targets["wavelength"]),
                   ("amplitude vs target", None if r["amp_ratio"] is None else r["amp_ratio"] - 1,
                    targets["amplitude"]),
                   ("height decay per wavelength",
                    None if r["decay"] is None else 1 - math.exp(-r["decay"] * r["L_s"]),
-                   targets["decay"])]
-        if targets["reflection"] is not None:
-            checks.append(("reflection K_r (Mansard & Funke)", r["kr_mf"], targets["reflection"]))
+                   targets["decay"]),
+                  ("reflection K_r (Mansard & Funke)", r["kr_mf"] if r["kr_tag"] == "" else None,
+                   targets["reflection"])]
         for name, value, tol in checks:
+            if tol is None:
+                continue
+            made += 1
             ok = value is not None and abs(value) <= tol
             print(f"  f = {r['f']:.2f} Hz  {name:34s} {'n/a' if value is None else f'{value:+.4f}'}"
                   f"  (|.| <= {tol:g})  {'ok' if ok else 'MISSED'}")
             if not ok:
                 misses.append(f"f = {r['f']:.2f} Hz: {name}")
-    return misses
+    return made, misses
 
 
 def compare_tables(rows, other_dir, tolerance):
@@ -396,12 +418,17 @@ def stokes3_L(T, h, a, g=G):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true", help="dx = 0.025 m, incident window only")
+    p.add_argument("--reflection-check", action="store_true",
+                   help="dx = 0.025 m, 1.25 Hz, a 2 L working section, run past the reflected "
+                        "window: K_r of the damping zone below 5 %%")
     p.add_argument("--houle", default=str(ROOT / "build" / "houle"))
     p.add_argument("--freqs", type=float, nargs="+", default=None,
-                   help=f"frequencies (default {FREQS}, quick {QUICK_FREQS})")
+                   help=f"frequencies (default {FREQS}, quick {QUICK_FREQS}, reflection check "
+                        f"{REFLECTION_FREQS})")
     p.add_argument("--threads", type=int, default=0, help="OpenMP threads (default: all cores)")
     p.add_argument("--dx", type=float, default=None, help="override the resolution")
-    p.add_argument("--out", default=None, help="results folder (default results/wave-flume[/quick])")
+    p.add_argument("--out", default=None,
+                   help="results folder (default results/wave-flume[/quick|/reflection-check])")
     p.add_argument("--analyze-only", action="store_true", help="re-analyse existing runs")
     p.add_argument("--mpi", type=int, default=0, metavar="N",
                    help="run houle on N processes (mpirun --oversubscribe --bind-to none -np N)")
@@ -414,15 +441,21 @@ def main():
                    help="extra case override passed to houle run, e.g. 'scheme.flux_jump=\"linear\"'")
     args = p.parse_args()
 
+    if args.quick and args.reflection_check:
+        p.error("--quick and --reflection-check are two modes: give one")
+    kind = "quick" if args.quick else "reflection" if args.reflection_check else "full"
+    flag = dict(quick=" --quick", reflection=" --reflection-check", full="")[kind]
     if args.freqs is None:
-        args.freqs = QUICK_FREQS if args.quick else FREQS
+        args.freqs = dict(quick=QUICK_FREQS, reflection=REFLECTION_FREQS, full=FREQS)[kind]
     if args.mpi:
         allow_root(os.environ)
-    dx = args.dx or (0.025 if args.quick else 0.0125)
-    mode = ("quick" if args.quick else "full") + f", dx = {dx} m" + "".join(f", {s}" for s in args.set)
+    dx = args.dx or (0.0125 if kind == "full" else 0.025)
+    mode = (dict(quick="quick", reflection="reflection check", full="full")[kind] + f", dx = {dx} m"
+            + "".join(f", {s}" for s in args.set))
     if args.mpi:
         mode += f", {args.mpi} processes"
-    out = Path(args.out) if args.out else ROOT / "results" / "wave-flume" / ("quick" if args.quick else "")
+    folder = dict(quick="quick", reflection="reflection-check", full="")[kind]
+    out = Path(args.out) if args.out else ROOT / "results" / "wave-flume" / folder
     out = out.resolve()
     out.mkdir(parents=True, exist_ok=True)
     houle = str(Path(args.houle).resolve())
@@ -435,7 +468,7 @@ def main():
     results = []
     t_all = time.time()
     for f in args.freqs:
-        lay = layout(f, dx, args.quick)
+        lay = layout(f, dx, kind)
         tag = f"f{f:.2f}"
         case = out / "cases" / f"flume_{tag}.toml"
         run_dir = out / "runs" / tag
@@ -493,8 +526,8 @@ def main():
         print(f"[{tag}] run {t_run:.0f} s", flush=True)
 
     mode_line = (f"Mode: **{mode}**, ramp {RAMP_PERIODS:g} periods, flume scaled with L "
-                 f"(damping from 2 h + 3 L, one L long), gauges every L/8. Run by "
-                 f"`/usr/bin/python3 validation/wave_flume.py{' --quick' if args.quick else ''}"
+                 f"(damping from 2 h + {WORKING_WAVELENGTHS[kind]:g} L, one L long), gauges every "
+                 f"L/8. Run by `/usr/bin/python3 validation/wave_flume.py{flag}"
                  f"{f' --mpi {args.mpi}' if args.mpi else ''}`"
                  f" on {time.strftime('%Y-%m-%d')}.")
     write_table([r["row"] for r in results], out, mode_line)
@@ -510,13 +543,15 @@ def main():
     print(f"table: {out / 'table.md'}; figures: {out}/*.png; {time.time() - t_all:.0f} s in all")
     if args.compare_with:
         compare_tables([r["row"] for r in results], Path(args.compare_with), args.compare_tolerance)
-    targets = TARGETS_QUICK if args.quick else TARGETS_FULL
-    print(f"targets ({'quick' if args.quick else 'full'} mode):")
-    misses = check_targets([r["row"] for r in results], targets)
+    targets = dict(quick=TARGETS_QUICK, reflection=TARGETS_REFLECTION, full=TARGETS_FULL)[kind]
+    print(f"targets ({mode}):")
+    made, misses = check_targets([r["row"] for r in results], targets)
     if misses:
-        print(f"{len(misses)} target(s) missed: " + "; ".join(misses))
+        print(f"{len(misses)} of {made} target(s) missed: " + "; ".join(misses))
         sys.exit(1)
-    print("all targets met")
+    if made == 0:
+        sys.exit("no target was checked")
+    print(f"all {made} targets met")
 
 
 if __name__ == "__main__":
