@@ -106,6 +106,14 @@ if(HOULE_BUILD_TESTS)
       --out ${CMAKE_BINARY_DIR}/validation/wave-flume-quick)
   set_tests_properties(validation.wave_flume_quick PROPERTIES TIMEOUT 1200 COST 1000
     LABELS "theory;validation")
+  # The damping zone's reflection (docs/validation/wave-flume.md): the quick mode's wave and dx on
+  # a working section of 2 L, run until the reflected window holds 3 periods; fails unless K_r
+  # (Mansard & Funke) < 5 %. 154 s of CPU on one thread (290 s of wall time on a shared machine).
+  add_test(NAME validation.wave_flume_reflection
+    COMMAND $<TARGET_FILE:houle> validate wave-flume --reflection-check --threads 1
+      --out ${CMAKE_BINARY_DIR}/validation/wave-flume-reflection)
+  set_tests_properties(validation.wave_flume_reflection PROPERTIES TIMEOUT 1200 COST 900
+    LABELS "theory;validation")
   # Quick solitary-wave validation (docs/validation/solitary.md): one run of
   # cases/solitary_wall_2d.toml on one thread; exits non-zero when a target is missed.
   add_test(NAME validate_solitary_quick
@@ -127,13 +135,21 @@ if(HOULE_BUILD_TESTS)
       --houle $<TARGET_FILE:houle>)
   set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120 LABELS interface)
   # A tiny end-to-end study: two coarse runs of cases/focused_wall_2d.toml at once, analysed and
-  # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails.
+  # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails or a check of
+  # validation/focused.py's check_study() does not hold (one table row per grid point, study.csv
+  # = study.md, the focus distance and time given to the paddle, the impact found, the peak
+  # pressure below the water-hammer bound).
   add_test(NAME validation.focused_study_tiny
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/focused.py
       --study ${CMAKE_SOURCE_DIR}/tests/studies/focused_tiny.toml --houle $<TARGET_FILE:houle>
       --out ${CMAKE_BINARY_DIR}/validation/focused-study-tiny)
   set_tests_properties(validation.focused_study_tiny PROPERTIES TIMEOUT 600
     LABELS "interface;validation")
+  # The breaking rules of validation/focused.py (overturned columns, the impact type) on synthetic
+  # inputs whose answer is known (scripts/test_focused_breaking.py).
+  add_test(NAME validation.focused_breaking
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_focused_breaking.py)
+  set_tests_properties(validation.focused_breaking PROPERTIES TIMEOUT 60 LABELS theory)
   # Parallel runs against the serial run, particle by particle (docs/cluster.md).
   if(MPI_CXX_FOUND)
     function(houle_mpi_test case)
