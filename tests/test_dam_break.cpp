@@ -25,7 +25,8 @@ TEST(DamBreak, FrontBehindRitterAndArrivesWithLobovsky) {
   while (s.time() < c.simulation.t_end) {
     s.step(c.simulation.t_end);
     double front = 0.0;
-    for (const auto& x : s.particles().pos) front = std::max(front, x[0]);
+    for (const auto& x : s.particles().pos)
+      front = std::max(front, x[0]);
     // Ritter's front, less half a spacing: particles sit dx/2 inside the block at t = 0.
     const double ritter = kX0 + 2.0 * std::sqrt(kG * kH) * s.time();
     worst_ritter_margin = std::min(worst_ritter_margin, ritter - front);
@@ -38,17 +39,26 @@ TEST(DamBreak, FrontBehindRitterAndArrivesWithLobovsky) {
   // scheme.md 3 are counted and reported (a known weakness near the thin front, see
   // docs/validation/dam-break.md), not hidden.
   for (const auto& w : s.wall_states(s.time()))
-    for (const auto& x : s.particles().pos) ASSERT_GE(w.distance(x), 0.0);
+    for (const auto& x : s.particles().pos)
+      ASSERT_GE(w.distance(x), 0.0);
   // The wall is tight: what the safeguard catches are particles sliding on the wall at distance
   // ~0 (the toe of the column on the bottom) or pressed onto it at the impact, not particles
   // passing through. Bound: a tenth of a spacing, far below the dx/2 at which particles start
   // from a wall (measured: 0.024 dx, at the impact on the downstream wall).
   EXPECT_LT(s.max_wall_penetration(), 0.1 * kDx);
   RecordProperty("arrival_t_sqrt_g_over_H", std::to_string(arrival));
+  const double particle_steps =
+      static_cast<double>(s.particles().size()) * static_cast<double>(s.step_count());
   std::printf("[ measured ] dam break arrival at the wall: t sqrt(g/H) = %.3f (Lobovsky 2.46), "
-              "wall crossings %llu, deepest %.2e m (%.4f dx)\n",
+              "wall crossings %llu (%.2e of the particle-steps), deepest %.2e m (%.4f dx)\n",
               arrival, static_cast<unsigned long long>(s.wall_crossings()),
-              s.max_wall_penetration(), s.max_wall_penetration() / kDx);
+              static_cast<double>(s.wall_crossings()) / particle_steps, s.max_wall_penetration(),
+              s.max_wall_penetration() / kDx);
+  // Regression band, not a target (the target is 0, docs/validation/dam-break.md): measured
+  // 19 774 crossings at 80c697a (3.33e-3 of the particle-steps), allowed 1.3 times that,
+  // so a wall or scheme change that lets more particles reach the bottom fails here. To be
+  // lowered by the fixed-ghost walls.
+  EXPECT_LT(static_cast<double>(s.wall_crossings()), 1.3 * 19774);
 }
 
 } // namespace

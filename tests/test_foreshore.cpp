@@ -48,10 +48,12 @@ point = [0.8, 0.0]
 normal = [-1.0, 0.0]
 )";
 
-// After t sqrt(g/h) = 9.9 (1 s): the pressure one dx above the bottom within 5 % of
-// rho0 g (depth - z) before the toe, at it and on the slope (measured: +1.6 % at most), and max |u|
+// After t sqrt(g/h) = 9.9 (1 s): the pressure one dx above the bottom within 3 % of
+// rho0 g (depth - z) before the toe, at it and on the slope (measured at 80c697a: +1.62, +0.09,
+// +0.63, +0.55 %; the discrete equilibrium is about +0.5 %, a doubled wall at the toe gives tens of
+// per cent), and max |u|
 // below 8 % of sqrt(g h). The speed bound is a regression bound around the measured 5.8 %, not a
-// still-water target (the flat tank stays below 1 %, tests/test_hydrostatic_tank.cpp): on the
+// still-water target (the flat tank stays below 0.1 %, tests/test_hydrostatic_tank.cpp): on the
 // slope the lattice is a staircase, and particles of its first layer settle onto the inclined
 // plane, where their own ghost gives no push (docs/validation/solitary.md, focused waves). A
 // doubled wall at the toe pushes the water near it up with about its weight.
@@ -73,7 +75,7 @@ TEST(Foreshore, StillWaterOverFlatBottomAndSlopeStaysAtRest) {
     const double p_ref = kRho0 * kG * (kDepth - z);
     std::printf("[ measured ] p(x = %.2f, z = %.3f) = %.1f Pa (%+.2f %% of rho0 g (h - z))\n", x, z,
                 p, 100 * (p / p_ref - 1));
-    EXPECT_NEAR(p, p_ref, 0.05 * p_ref) << "x = " << x;
+    EXPECT_NEAR(p, p_ref, 0.03 * p_ref) << "x = " << x;
   }
 }
 

@@ -25,27 +25,39 @@ struct StandingWaveResult {
   double total_energy_change;    ///< (E(t_end) - E(0)) / W(0): what the scheme adds or removes
 };
 
+/// 2D: cases/hydrostatic_tank_2d.toml resized. 3D: the tank of cases/dam_break_3d.toml resized,
+/// `width` wide (y), with slip side walls, so the 3D flow is the 2D one.
+template <int D = 2>
 StandingWaveResult run_standing_wave(double length, double depth, double amplitude, double dx,
-                                     double periods, std::vector<std::string> extra = {}) {
+                                     double periods, std::vector<std::string> extra = {},
+                                     double width = 0.1) {
   const double k = M_PI / length;
   const double omega = std::sqrt(kG * k * std::tanh(k * depth));
   const double period = 2 * M_PI / omega;
   const double t_end = periods * period;
   auto num = [](double v) { return std::to_string(v); };
-  std::vector<std::string> o{"simulation.dx=" + num(dx), "simulation.t_end=" + num(t_end),
-                             "fluid.0.max=[" + num(length) + "," + num(depth) + "]",
-                             "wall.2.point=[" + num(length) + ",0.0]"};
+  std::vector<std::string> o{"simulation.dx=" + num(dx), "simulation.t_end=" + num(t_end)};
+  if constexpr (D == 2) {
+    o.insert(o.end(), {"fluid.0.max=[" + num(length) + "," + num(depth) + "]",
+                       "wall.2.point=[" + num(length) + ",0.0]"});
+  } else {
+    o.insert(o.end(), {"fluid.0.max=[" + num(length) + "," + num(width) + "," + num(depth) + "]",
+                       "wall.2.point=[" + num(length) + ",0.0,0.0]",
+                       "wall.4.point=[0.0," + num(width) + ",0.0]", "simulation.c0_factor=10"});
+  }
   o.insert(o.end(), extra.begin(), extra.end());
-  const CaseConfig c = test::shipped_case("hydrostatic_tank_2d.toml", o);
-  Solver<2> s = make_solver<2>(c);
+  const CaseConfig c =
+      test::shipped_case(D == 2 ? "hydrostatic_tank_2d.toml" : "dam_break_3d.toml", o);
+  Solver<D> s = make_solver<D>(c);
   auto& p = s.particles();
   // u = grad phi, phi = (a omega / k) cos(k x) cosh(k z) / sinh(k h): surface flat, elevation
   // a cos(k x) sin(omega t) (linear theory, scheme.md 5).
+  constexpr int vert = kVertical<D>;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double x = p.pos[i][0], z = p.pos[i][1];
+    const double x = p.pos[i][0], z = p.pos[i][vert];
     const double s_h = std::sinh(k * depth);
     p.vel[i][0] = -amplitude * omega * std::sin(k * x) * std::cosh(k * z) / s_h;
-    p.vel[i][1] = amplitude * omega * std::cos(k * x) * std::sinh(k * z) / s_h;
+    p.vel[i][vert] = amplitude * omega * std::cos(k * x) * std::sinh(k * z) / s_h;
   }
   const Diagnostics d0 = compute_diagnostics(p, s.eos(), s.gravity());
   const double e_rest = d0.total() - d0.kinetic;
@@ -88,9 +100,9 @@ StandingWaveResult run_standing_wave(double length, double depth, double amplitu
   r.energy_loss_per_period = 1 - std::exp(slope * period);
   r.total_energy_change = (w.back() - w.front()) / w.front();
   std::printf(
-      "[ measured ] standing wave L = %.3f m, h = %.3f m, a = %.4f m, dx = %.5f m: "
+      "[ measured ] %dD standing wave L = %.3f m, h = %.3f m, a = %.4f m, dx = %.5f m: "
       "T / T_linear = %.4f, wave energy lost per period %.2f %%, total energy change %+.2f W0\n",
-      2 * length, depth, amplitude, dx, r.period_ratio, 100 * r.energy_loss_per_period,
+      D, 2 * length, depth, amplitude, dx, r.period_ratio, 100 * r.energy_loss_per_period,
       r.total_energy_change);
   return r;
 }
@@ -116,6 +128,21 @@ TEST(StandingWave, LinearJumpEnergyBudget) {
   const StandingWaveResult r =
       run_standing_wave(0.2, 0.3, 0.01, 0.0125, 6.0, {"scheme.flux_jump=\"linear\""});
   EXPECT_LE(r.total_energy_change, 0.0);
+}
+
+// 3D: the coarse case of the test above (12 layers, 6 periods) in a tank 0.1 m wide (4 particles)
+// with slip side walls: the flow is the 2D one, so period and damping must be those of the 2D run
+// at the same resolution (one code path, with the 3D kernel and neighbourhoods). Measured at
+// 80c697a: T / T_linear 1.0695 (2D) and 1.0740 (3D), allowed 1 % apart; energy lost per period
+// 7.12 % and 7.97 %, allowed 25 % apart (the loss is a log fit through 12 kinetic-energy peaks;
+// over 4 periods the same runs give 7.02 % and 5.06 %, too few peaks for a sharper bound).
+TEST(StandingWave, ThreeDimensionalSlabMatchesTwoDimensions) {
+  const StandingWaveResult r2 = run_standing_wave<2>(0.2, 0.3, 0.01, 0.025, 6.0);
+  const StandingWaveResult r3 = run_standing_wave<3>(0.2, 0.3, 0.01, 0.025, 6.0);
+  EXPECT_NEAR(r3.period_ratio, r2.period_ratio, 0.01);
+  EXPECT_GT(r3.energy_loss_per_period, 0.0);
+  EXPECT_NEAR(r3.energy_loss_per_period, r2.energy_loss_per_period,
+              0.25 * r2.energy_loss_per_period);
 }
 
 // The table of docs/validation/wave-flume.md ("Where the height goes"): resolution and scheme

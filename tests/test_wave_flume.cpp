@@ -26,9 +26,11 @@ struct Csv {
   std::vector<std::vector<double>> rows;
   std::vector<double> column(const std::string& name) const {
     std::size_t j = 0;
-    while (j < header.size() && header[j] != name) ++j;
+    while (j < header.size() && header[j] != name)
+      ++j;
     std::vector<double> out;
-    for (const auto& r : rows) out.push_back(r.at(j));
+    for (const auto& r : rows)
+      out.push_back(r.at(j));
     return out;
   }
 };
@@ -39,11 +41,13 @@ Csv read_csv(const fs::path& p) {
   std::string line;
   std::getline(in, line);
   std::istringstream h(line);
-  for (std::string f; std::getline(h, f, ',');) c.header.push_back(f);
+  for (std::string f; std::getline(h, f, ',');)
+    c.header.push_back(f);
   while (std::getline(in, line)) {
     std::istringstream r(line);
     std::vector<double> row;
-    for (std::string f; std::getline(r, f, ',');) row.push_back(std::stod(f));
+    for (std::string f; std::getline(r, f, ',');)
+      row.push_back(std::stod(f));
     c.rows.push_back(row);
   }
   return c;
@@ -74,19 +78,28 @@ TEST(WaveFlume, FirstGaugeSeesWavesOfThePaddlePeriod) {
   const auto t = g.column("time");
   const auto e1 = g.column("g01");
   // The steady period after the ramp: [T, 2T].
-  const waves::HarmonicFit f = waves::harmonic_fit(t, e1, 2 * std::numbers::pi / T, T, 2 * T + 1e-9);
-  EXPECT_GT(f.amplitude, 0.0);
-  EXPECT_GT(f.amplitude, 0.5 * a) << "amplitude " << f.amplitude;
-  EXPECT_LT(f.amplitude, 1.5 * a) << "amplitude " << f.amplitude;
-  // The paddle's harmonic carries the signal: the residual is small against the amplitude.
-  EXPECT_LT(f.rms_residual, 0.4 * f.amplitude) << "residual " << f.rms_residual;
-  // Mean level near the still-water depth (the gauge reads the surface height above the bottom).
-  EXPECT_NEAR(f.mean, h, 0.02);
-  // At the far end of the zone (g11, 0.95 m from the paddle) the wave has not arrived yet.
+  const waves::HarmonicFit f =
+      waves::harmonic_fit(t, e1, 2 * std::numbers::pi / T, T, 2 * T + 1e-9);
+  // Regression band, not the paddle's target: in this first period after the ramp, L/8 from the
+  // paddle, the gauge also sees the paddle's evanescent modes and the ramp's transient. Measured
+  // at 80c697a: 0.0227 m = 1.135 a; allowed 1.135 a +- 10 %, so a 10 % loss of height fails (the
+  // band was 0.5 a to 1.5 a before).
+  EXPECT_NEAR(f.amplitude, 1.135 * a, 0.1 * 1.135 * a) << "amplitude " << f.amplitude;
+  // The paddle's harmonic carries the signal: rms residual measured 0.0016 m = 0.07 of the
+  // amplitude, allowed 0.15 of it.
+  EXPECT_LT(f.rms_residual, 0.15 * f.amplitude) << "residual " << f.rms_residual;
+  // Mean level: the still-water level of the lattice, whole layers of dx (12 dx = 0.300 m for
+  // h = 0.305 m at dx = 0.025 m); measured 0.2997 m, allowed 0.1 dx (the still tank's gauge reads
+  // +0.025 dx, tests/test_hydrostatic_tank.cpp).
+  const double dx = 0.025, level = std::floor(h / dx + 1e-9) * dx;
+  EXPECT_NEAR(f.mean, level, 0.1 * dx);
+  // At the far end of the zone (g11, 0.95 m from the paddle) the wave has not arrived yet:
+  // measured spread 0.0005 m = 0.025 a, allowed 0.1 a.
   const auto e11 = g.column("g11");
   double spread = 0.0;
-  for (double v : e11) spread = std::max(spread, std::abs(v - e11.front()));
-  EXPECT_LT(spread, 0.25 * a);
+  for (double v : e11)
+    spread = std::max(spread, std::abs(v - e11.front()));
+  EXPECT_LT(spread, 0.1 * a);
   std::printf("g01: amplitude %.4f m (a = %.3f m), mean %.4f m, rms residual %.4f m; g11 spread "
               "%.4f m; %zu particles, %llu steps in %.1f s\n",
               f.amplitude, a, f.mean, f.rms_residual, spread, s.fluid_particles,
