@@ -14,6 +14,11 @@
 // The gauge reads surfaces of any height on its line. A splash or an overturning crest above the
 // water is read as its own top (the highest crossing), so that a gauge's record jumps from the
 // water to the splash and back; the cases below pin that rule down, not the physics of a splash.
+// Measured in cases/dam_break_2d.toml (dx = 7.5 mm, t <= 1 s, gauges every 2 ms): the case's
+// gauges at x = 0.3 and 1.0 m never jump by more than 3 dx between samples; added gauges near
+// the downstream wall do, when the jet thrown back from it passes over them as a sheet a
+// fraction of dx thick (three crossings on the line): at x = 1.55 m from 0.076 to 0.240 m at
+// t = 0.70 s, at x = 1.4 m from 0.070 to 0.258 m at t = 0.92 s.
 #include "parallel/global_series.hpp"
 #include "probes/surface_gauge.hpp"
 #include "sim/solver.hpp"
