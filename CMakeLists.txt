@@ -134,6 +134,11 @@ if(HOULE_BUILD_TESTS)
     COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_houle_study.py
       --houle $<TARGET_FILE:houle>)
   set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120 LABELS interface)
+  # The CSV reader of the Python tools (scripts/houle_csv.py): every malformed file is an error
+  # naming the file and the line; series houle wrote (results/) read back to the same numbers.
+  add_test(NAME python.houle_csv
+    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_houle_csv.py)
+  set_tests_properties(python.houle_csv PROPERTIES TIMEOUT 60 LABELS interface)
   # A tiny end-to-end study: two coarse runs of cases/focused_wall_2d.toml at once, analysed and
   # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails or a check of
   # validation/focused.py's check_study() does not hold (one table row per grid point, study.csv
