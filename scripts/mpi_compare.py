@@ -15,7 +15,6 @@ particles), and SPH amplifies such round-off chaotically over long runs.
       --out /tmp/cmp --processes 1 2 3
 """
 import argparse
-import csv
 import json
 import os
 import re
@@ -24,6 +23,7 @@ import sys
 
 import numpy as np
 
+from houle_csv import read_csv  # scripts/ is on sys.path
 from houle_vtu import pvtu_pieces, read_piece, read_vtu, snapshots  # scripts/ is on sys.path
 from mpi_launch import add_mpiexec_option, mpi_env, mpirun
 
@@ -108,14 +108,6 @@ def check_pieces(out, n, ref_ids, final_bounds, dx):
     return problems
 
 
-def read_csv(path):
-    if not os.path.exists(path):
-        return None
-    rows = list(csv.reader(open(path)))
-    rows = [r for r in rows if r and not r[0].startswith("#")]
-    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
-
-
 def by_id(snap):
     order = np.argsort(snap["id"])
     return {k: v[order] for k, v in snap.items() if len(v) == len(order)}
@@ -156,14 +148,17 @@ def compare(serial, out, dx, scale_u, rho0):
     }
     problems = []
     for name in SERIES:
-        a, b = read_csv(os.path.join(serial, name)), read_csv(os.path.join(out, name))
-        if a is None:
+        if not os.path.exists(os.path.join(serial, name)):
             continue
-        if b is None or a[0] != b[0] or a[1].shape != b[1].shape:
+        if not os.path.exists(os.path.join(out, name)):
+            problems.append(f"{name} is missing")
+            continue
+        a, b = read_csv(os.path.join(serial, name)), read_csv(os.path.join(out, name))
+        x, y = a.matrix(), b.matrix()
+        if a.names != b.names or x.shape != y.shape:
             problems.append(f"{name} has another shape")
             continue
-        x, y = a[1], b[1]
-        scale = series_scales(name, a[0], x)
+        scale = series_scales(name, a.names, x)
         if not np.array_equal(np.isnan(x), np.isnan(y)):
             problems.append(f"{name}: NaN in different places")
         d = np.where(np.isnan(x), 0.0, np.abs(x - y)) / scale

@@ -14,9 +14,12 @@ import sys
 import tempfile
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from houle_csv import CsvError, read_csv  # noqa: E402
 
 SERIES = {
     "probes": ("pressure (Pa)", "Pressure probes"),
@@ -28,28 +31,14 @@ class BadInput(Exception):
     pass
 
 
-def read_csv(path):
-    """Header names and columns of floats; errors name the file and line."""
-    with open(path, encoding="utf-8") as f:
-        lines = f.read().splitlines()
-    if not lines:
-        raise BadInput(f"{path}: empty file (expected a header line 'time,...')")
-    names = lines[0].split(",")
-    if names[0] != "time" or len(names) < 2:
-        raise BadInput(f"{path}:1: header '{lines[0]}' does not start with 'time' and a column")
-    columns = [[] for _ in names]
-    for number, line in enumerate(lines[1:], start=2):
-        if not line.strip():
-            continue
-        cells = line.split(",")
-        if len(cells) != len(names):
-            raise BadInput(f"{path}:{number}: {len(cells)} values, the header has {len(names)}")
-        for column, cell in zip(columns, cells):
-            try:
-                column.append(float(cell))
-            except ValueError:
-                raise BadInput(f"{path}:{number}: '{cell}' is not a number") from None
-    return names, columns
+def read_series(path):
+    """The table of a series: a CSV file (scripts/houle_csv.py) whose first column is time,
+    followed by at least one other."""
+    table = read_csv(path)
+    if table.names[0] != "time" or len(table.names) < 2:
+        raise BadInput(f"{path}:1: header '{','.join(table.names)}' does not start with 'time' "
+                       "and a column")
+    return table
 
 
 def save_atomic(fig, path):
@@ -67,23 +56,24 @@ def save_atomic(fig, path):
 
 
 def plot(csv_path, png_path, ylabel, title):
-    names, columns = read_csv(csv_path)
+    table = read_series(csv_path)
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    time = columns[0]
-    for name, values in zip(names[1:], columns[1:]):
-        ax.plot(time, values, label=name, linewidth=1.0)
+    time = table["time"]
+    for name in table.names[1:]:
+        ax.plot(time, table[name], label=name, linewidth=1.0)
     ax.set_xlabel("time (s)")
     ax.set_ylabel(ylabel)
     ax.set_title(f"{title}: {os.path.basename(os.path.dirname(os.path.abspath(csv_path)))}")
     ax.grid(True, alpha=0.3)
-    if time:
+    if len(time):
         ax.set_xlim(min(time), max(time) if max(time) > min(time) else min(time) + 1)
     ax.legend(loc="best", fontsize="small")
     fig.tight_layout()
     save_atomic(fig, png_path)
     plt.close(fig)
-    finite = [v for c in columns[1:] for v in c if math.isfinite(v)]
-    return len(time), (min(finite), max(finite)) if finite else (math.nan, math.nan)
+    values = table.matrix(table.names[1:])
+    finite = values[np.isfinite(values)]
+    return len(time), (finite.min(), finite.max()) if finite.size else (math.nan, math.nan)
 
 
 def main(argv):
@@ -110,7 +100,7 @@ def main(argv):
             done += 1
         if done == 0:
             raise BadInput(f"no probes.csv or gauges.csv in {args.out_dir}")
-    except BadInput as e:
+    except (BadInput, CsvError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     except OSError as e:

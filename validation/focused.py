@@ -42,6 +42,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+from houle_csv import read_csv  # noqa: E402
 from houle_vtu import read_vtu  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -51,13 +52,6 @@ RHO = 1000.0
 def snapshots(run_dir):
     pvd = (run_dir / "particles.pvd").read_text()
     return [(float(t), run_dir / f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
-
-
-def read_csv(path):
-    with open(path) as fh:
-        names = fh.readline().strip().split(",")[1:]
-    data = np.genfromtxt(path, delimiter=",", skip_header=1)
-    return names, data[:, 0], data[:, 1:]
 
 
 def case_facts(run_dir):
@@ -103,10 +97,10 @@ def wall_force(run_dir, facts, t_peak_pressure):
     path = run_dir / "forces.csv"
     if not path.exists():
         return None
-    names, t, v = read_csv(path)
-    if "wall_fx" not in names:
+    forces = read_csv(path)
+    if "wall_fx" not in forces:
         return None
-    f = -v[:, names.index("wall_fx")]
+    t, f = forces["time"], -forces["wall_fx"]
     early = (t > 0.1) & (t < 0.3 * t_peak_pressure)
     f0 = float(np.median(f[early])) if early.any() else float(f[0])
     k = int(np.argmax(f))
@@ -218,16 +212,17 @@ def analyse(run_dir, out, quiet=False):
         c = max(c_lw, r["c_crest"] or 0.0)
         r["ratio"] = r["u_crest"] / c if c > 0 else 0.0
 
-    pn, pt, pv = read_csv(run_dir / "probes.csv")
+    probes, gauges = read_csv(run_dir / "probes.csv"), read_csv(run_dir / "gauges.csv")
+    pn, pt = probes.names[1:], probes["time"]
+    pv = probes.matrix(pn)
     zs = np.array([facts["probes"][n] for n in pn])
-    gn, gt, gv = read_csv(run_dir / "gauges.csv")
+    gt, g_wall = gauges["time"], gauges["wall"]
     # Submerged samples only: a probe that the water is reaching reads a few particles, and their
     # Shepard average swings by +-2 rho g h in a few ms (the wetting spike). A sample counts when the
     # probe lies at least 2 dx below the water level at the wall (the "wall" gauge, interpolated).
-    eta_wall = np.interp(pt, gt, np.nan_to_num(gv[:, gn.index("wall")], nan=0.0))
+    eta_wall = np.interp(pt, gt, np.nan_to_num(g_wall, nan=0.0))
     submerged = zs[None, :] <= eta_wall[:, None] - 2 * dx
-    j = gn.index("wall")
-    k_R = int(np.nanargmax(gv[:, j]))
+    k_R = int(np.nanargmax(g_wall))
     t_runup = float(gt[k_R])
     first = (pt <= t_runup + PEAK_AFTER_RUNUP)[:, None]
     pv_all, pv = pv, np.where(submerged & first, pv, -np.inf)
@@ -243,7 +238,7 @@ def analyse(run_dir, out, quiet=False):
     while i10 > 0 and series[i10] > base + 0.1 * rise:
         i10 -= 1
     rise_time = float(pt[i90] - pt[i10])
-    runup = float(gv[k_R, j] - facts["level"])
+    runup = float(g_wall[k_R] - facts["level"])
     force = wall_force(run_dir, facts, t_peak)
 
     t_break = x_break = None
@@ -380,8 +375,8 @@ def plots(rows, facts, probes, t_peak, out, run_dir):
     ax.legend(fontsize=6, ncol=3)
     ax.grid(alpha=0.3)
     if has_f:
-        names, ft, fv = read_csv(fpath)
-        f = -fv[:, names.index("wall_fx")]
+        forces = read_csv(fpath)
+        ft, f = forces["time"], -forces["wall_fx"]
         fsel = (ft > t_peak - 0.6) & (ft < t_peak + 0.4)
         ax2 = axes[1][0]
         ax2.plot(ft[fsel], f[fsel] / (RHO * G * h * h), lw=0.8)

@@ -28,6 +28,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+from houle_csv import read_csv  # noqa: E402
 from houle_run import run_logged  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -101,15 +102,6 @@ def write_case(wall_x, path):
     path.write_text("".join(out))
 
 
-def read_csv(path):
-    import numpy as np
-
-    with open(path) as fh:
-        names = fh.readline().strip().split(",")[1:]
-    data = np.genfromtxt(path, delimiter=",", skip_header=1)
-    return names, data[:, 0], data[:, 1:]
-
-
 def force_history(run_dir):
     """(t, F, column): the horizontal force ON the wall named "wall" (N per metre of span), minus
     the column `wall_fx` of forces.csv, which is the force of the wall on the fluid
@@ -117,10 +109,10 @@ def force_history(run_dir):
     path = run_dir / "forces.csv"
     if not path.exists():
         return None
-    names, t, v = read_csv(path)
-    if "wall_fx" not in names:
+    forces = read_csv(path)
+    if "wall_fx" not in forces:
         return None
-    return t, -v[:, names.index("wall_fx")], "wall_fx"
+    return forces["time"], -forces["wall_fx"], "wall_fx"
 
 
 # Rule for the force peaks (docs/validation/solitary.md, "Wall force"). The force is first averaged
@@ -354,14 +346,14 @@ def plots(results, out, mode):
     # 2. Profiles: eta(t) at three used gauges against A sech^2, centred on the measured crest.
     fig, axes = plt.subplots(1, len(results), figsize=(3.6 * len(results), 3.4), squeeze=False)
     for ax, r in zip(axes[0], results):
-        names, t, eta = read_csv(r["run_dir"] / "gauges.csv")
+        gauges = read_csv(r["run_dir"] / "gauges.csv")
+        t = gauges["time"]
         kappa, c = r["analysis"]["theory"]["kappa"], r["analysis"]["theory"]["celerity"]
         used = [g for g in r["analysis"]["gauges"] if g["used"]]
         for g in [used[0], used[len(used) // 2], used[-1]] if len(used) >= 3 else used:
-            j = names.index(g["name"])
             xi = kappa * c * (t - g["crest_time"])
             sel = (np.abs(xi) < 6) & (t <= g["window_end"])
-            ax.plot(xi[sel], (eta[sel, j] - g["level"]) / r["A"], lw=0.9,
+            ax.plot(xi[sel], (gauges[g["name"]][sel] - g["level"]) / r["A"], lw=0.9,
                     label=f"x = {g['x'] / DEPTH:.0f} h")
         xx = np.linspace(-6, 6, 300)
         ax.plot(xx, 1 / np.cosh(xx) ** 2, "k--", lw=1, label="A sech^2")
@@ -396,8 +388,10 @@ def plots(results, out, mode):
 
     # 4. Per run: the wall gauge and the wall pressures (and the force when the run wrote it).
     for r in results:
-        names, t, eta = read_csv(r["run_dir"] / "gauges.csv")
-        pn, pt, pv = read_csv(r["run_dir"] / "probes.csv")
+        gauges = read_csv(r["run_dir"] / "gauges.csv")
+        probes = read_csv(r["run_dir"] / "probes.csv")
+        t, eta_wall = gauges["time"], gauges["wall"]
+        pn, pt = probes.names[1:], probes["time"]
         force = force_history(r["run_dir"])
         n = 3 if force else 2
         fig, axes = plt.subplots(n, 1, figsize=(8, 2.6 * n), sharex=True)
@@ -405,8 +399,7 @@ def plots(results, out, mode):
         t0 = u["time"] - 1.0 if u else pt[0]
         t1 = u["time"] + 0.6 if u else pt[-1]
         sel = (t >= t0) & (t <= t1)
-        j = names.index("wall")
-        axes[0].plot(t[sel], (eta[sel, j] - DEPTH) / DEPTH, lw=1)
+        axes[0].plot(t[sel], (eta_wall[sel] - DEPTH) / DEPTH, lw=1)
         axes[0].axhline(su_mirie(r["eps"]), color="k", ls="--", lw=0.8, label="Su & Mirie R/h")
         axes[0].set_ylabel("(eta_wall - h) / h")
         axes[0].legend(fontsize=8)
@@ -417,7 +410,7 @@ def plots(results, out, mode):
             z = zs[k] if k < len(zs) else 0
             if z > DEPTH * (1 + 1.2 * r["eps"]):
                 continue  # probes the water never reaches
-            axes[1].plot(pt[psel], pv[psel, k] / (1000 * G * DEPTH), lw=0.8,
+            axes[1].plot(pt[psel], probes[name][psel] / (1000 * G * DEPTH), lw=0.8,
                          color=cmap(z / (DEPTH * (1 + 1.2 * r["eps"]))), label=f"z = {z:.3f} m")
         axes[1].set_ylabel("p / (rho g h)")
         axes[1].legend(fontsize=6, ncol=4)
@@ -467,9 +460,10 @@ def plots(results, out, mode):
             if f["dip"]:
                 ax1.plot(f["dip"]["time_minus_t_runup"] * ts, f["dip"]["force"] / u, "^",
                          color=line.get_color())
-            names, t, eta = read_csv(r["run_dir"] / "gauges.csv")
+            gauges = read_csv(r["run_dir"] / "gauges.csv")
+            t = gauges["time"]
             gsel = (t > tR - 0.5) & (t < tR + 0.4)
-            ax2.plot((t[gsel] - tR) * ts, (eta[gsel, names.index("wall")] - DEPTH) / DEPTH,
+            ax2.plot((t[gsel] - tR) * ts, (gauges["wall"][gsel] - DEPTH) / DEPTH,
                      color=line.get_color())
         ax1.axhline(0.5, color="k", lw=0.6, ls=":")
         ax1.set_ylabel("F / (rho g h^2)")

@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+from houle_csv import read_csv  # noqa: E402
 from houle_run import run_logged  # noqa: E402
 from houle_vtu import read_vtu  # noqa: E402
 
@@ -174,13 +175,6 @@ def run(houle, case, out, threads):
     start = time.time()
     run_logged(cmd, out / "log.txt", env={"OMP_NUM_THREADS": str(threads), "PATH": "/usr/bin:/bin"})
     return time.time() - start
-
-
-def read_csv(path):
-    with open(path) as fh:
-        names = fh.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {k: data[:, i] for i, k in enumerate(names)}
 
 
 def smooth(t, p, tau):

@@ -33,6 +33,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
+from houle_csv import read_csv  # noqa: E402
 from houle_run import run_logged  # noqa: E402
 from mpi_launch import add_mpiexec_option, allow_root, mpirun  # noqa: E402
 
@@ -282,13 +283,11 @@ def write_table(rows, out, mode_line):
     (out / "table.md").write_text("\n".join(lines) + "\n")
 
 
-def read_gauges(csv):
-    import numpy as np
-
-    with open(csv) as fh:
-        names = fh.readline().strip().split(",")[1:]
-    data = np.genfromtxt(csv, delimiter=",", skip_header=1)
-    return names, data[:, 0], data[:, 1:]
+def read_gauges(run_dir):
+    """The gauge names, the times and the elevations (rows x gauges) of a run's gauges.csv."""
+    gauges = read_csv(run_dir / "gauges.csv")
+    names = gauges.names[1:]
+    return names, gauges["time"], gauges.matrix(names)
 
 
 def plots(results, out):
@@ -300,7 +299,7 @@ def plots(results, out):
 
     # 1. Free surface at a few gauges vs time, with their steady incident windows.
     for res in results:
-        names, t, eta = read_gauges(res["run_dir"] / "gauges.csv")
+        names, t, eta = read_gauges(res["run_dir"])
         a = res["analysis"]
         used = [g for g in a["gauges"] if g["used"]]
         pick = [used[0], used[len(used) // 2], used[-1]] if len(used) >= 3 else used
@@ -341,7 +340,7 @@ def plots(results, out):
                         label=f"{res['f']} Hz")
         # Gauges without a steady window (in the zone, near the paddle): amplitude over the
         # last periods of the record, for the shape only.
-        names, t, eta = read_gauges(res["run_dir"] / "gauges.csv")
+        names, t, eta = read_gauges(res["run_dir"])
         T = 1 / res["f"]
         sel = t >= t[-1] - 2 * T
         xz, az = [], []
