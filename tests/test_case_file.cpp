@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fluid_lattice.hpp"
 #include "io/case_file.hpp"
 #include "io/case_schema.hpp"
 
@@ -197,6 +198,29 @@ normal = [0, 1]
   const CaseConfig c = parse_case(text, "case.toml");
   EXPECT_EQ(c.fluids[0].vertices.size(), 3U);
   EXPECT_TRUE(c.fluids[0].min.empty());
+}
+
+// A 45 deg right triangle whose hypotenuse x + z = 1 runs through the lattice's diagonal points
+// (x, z) = ((i + 1/2) dx, (j + 1/2) dx) with i + j + 1 = n: those points lie on an edge, and they
+// are outside on every scaling of the same triangle (before the edge tolerance, the crossing test
+// kept some of them by the last bit: the triangular jet at 45 deg,
+// docs/validation/triangular-jet.md). The count is the exact number of points strictly inside: n (n
+// - 1) / 2 for n = 1 / dx.
+TEST(CaseFile, PolygonLatticePointsOnAnEdgeAreOutsideWhateverTheRounding) {
+  for (const double scale : {1.0, 0.1, 1.0 + 1e-13, 0.3, 7.0}) {
+    const int n = 20;
+    const double dx = scale / n;
+    houle::FluidSpec f;
+    f.type = "polygon";
+    f.vertices = {{0.0, 0.0}, {scale, 0.0}, {0.0, scale}};
+    long count = 0;
+    houle::for_each_lattice_point(f, 2, dx, [&](const std::vector<double>& x) {
+      ++count;
+      EXPECT_GT(scale - x[0] - x[1], 0.5 * dx)
+          << "a point on or beyond the hypotenuse, scale " << scale;
+    });
+    EXPECT_EQ(count, n * (n - 1) / 2) << "scale " << scale;
+  }
 }
 
 TEST(CaseFile, SchemaDefaultsMatchStructDefaults) {

@@ -61,6 +61,9 @@ GAP = 0.0         # initial gap between the tip and the wall, in dx
 # bit of that test: 1, 10, 1 and 15 of the 30, 45, 60 and 90 diagonal points were water in the
 # sweep, 2 of 40 in the quick run (1 of 40 with the same test evaluated in plain double precision
 # in Python, 4 or 9 with L changed in the 13th digit), and the mean peak moved by up to 13 %.
+# The particle generator now leaves out every lattice point within 1e-6 dx of a polygon's edge
+# (src/core/fluid_lattice.hpp), which gives the same particles; the nudge is kept so that the
+# generated cases of the documented sweep stay as they were run.
 FACE_NUDGE = 1e-6
 # Tolerances of the quick check (make test; alpha = 45 deg, L/dx = 40, c0 = 20 V0), stated in
 # docs/validation/triangular-jet.md. Measured with the houle of 80c697a and FACE_NUDGE.

@@ -66,7 +66,7 @@ Lattice make_lattice(const FluidSpec& f, double dx) {
     for (long i = 0; i < nx; ++i) {
       const double x = lo[0] + (static_cast<double>(i) + 0.5) * dx;
       const double z = lo[1] + (static_cast<double>(j) + 0.5) * dx;
-      if (poly.contains(x, z)) {
+      if (poly.contains(x, z, dx)) {
         l.points.push_back({x, z});
       }
     }
@@ -103,7 +103,7 @@ std::pair<double, std::vector<double>> nearest_to_plane(const Lattice& l,
 
 bool block_contains(const FluidSpec& f, const std::vector<double>& p, double dx) {
   if (f.type == "polygon") {
-    return Polygon{f.vertices}.contains(p[0], p[1]);
+    return Polygon{f.vertices}.contains(p[0], p[1], dx);
   }
   const double tol = lattice_tolerance * dx;
   for (std::size_t a = 0; a < p.size(); ++a) {

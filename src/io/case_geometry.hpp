@@ -46,8 +46,11 @@ struct Polygon {
     }
     return 0.5 * a;
   }
-  /// Crossing-number test, the same as the particle generator's (core/fluid_lattice.hpp).
-  [[nodiscard]] bool contains(double x, double z) const { return polygon_contains(v, x, z); }
+  /// Inside and farther than lattice_tolerance dx from every edge: the particle generator's rule
+  /// (core/fluid_lattice.hpp).
+  [[nodiscard]] bool contains(double x, double z, double dx) const {
+    return polygon_contains(v, x, z, lattice_tolerance * dx);
+  }
 };
 
 /// The particles of one block: a box is a product of per-axis lattices (kept implicit, since a

@@ -106,8 +106,8 @@ std::vector<SectionSpec> make_sections() {
        "A block of fluid particles at rest on a square (cubic) lattice of spacing `dx`. A box "
        "holds the particles `min + (k + 1/2) dx` (per axis) that lie inside it; a polygon "
        "(2D only) holds the points of the same lattice, anchored at the lower corner of its "
-       "bounding box, that lie inside it. Blocks must not overlap and no particle may lie "
-       "behind a wall."},
+       "bounding box, that lie inside it (a point within 1e-6 dx of an edge is outside, as one "
+       "on a box's face is). Blocks must not overlap and no particle may lie behind a wall."},
       {"wall", true, false,
        "A plane slip wall, represented by ghost particles (docs/scheme.md section 3). The fluid "
        "is on the side the normal points to; for the lattice to fit, a block facing a wall "
