@@ -7,6 +7,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <omp.h>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -102,6 +103,31 @@ TEST(Cli, BadInputExitsWithTwoAndNamesTheKey) {
                        " --set simulation.t_ned=1");
   EXPECT_EQ(u.code, 2);
   EXPECT_NE(u.output.find("t_ned"), std::string::npos) << u.output;
+}
+
+// --threads takes 1 to 4 per core (at least 64): 0 and negative counts, which OpenMP would read as
+// "all cores", and absurd counts are refused with exit 2 naming the option; more threads than
+// cores run, with a warning.
+TEST(Cli, ThreadCountOutsideItsRangeIsRefused) {
+  const fs::path dir = temp_dir("threads");
+  const std::string tank = (fs::path(HOULE_SOURCE_DIR) / "cases/hydrostatic_tank_2d.toml").string();
+  for (const char* n : {"0", "-3", "100000"}) {
+    const Result r = run("run " + tank + " --out " + (dir / "out").string() + " --threads " + n +
+                         " --set simulation.t_end=0.001");
+    EXPECT_EQ(r.code, 2) << n << ": " << r.output;
+    EXPECT_NE(r.output.find("--threads"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << n << ": a refused run must write nothing";
+  }
+  const Result one = run("run " + tank + " --out " + (dir / "one").string() +
+                         " --threads 1 --set simulation.t_end=0.001");
+  EXPECT_EQ(one.code, 0) << one.output;
+  EXPECT_NE(one.output.find("on 1 thread\n"), std::string::npos) << one.output;
+  const std::string more = std::to_string(omp_get_num_procs() + 1);
+  const Result many = run("run " + tank + " --out " + (dir / "many").string() + " --threads " +
+                          more + " --set simulation.t_end=0.001");
+  EXPECT_EQ(many.code, 0) << many.output;
+  EXPECT_NE(many.output.find("warning: --threads " + more + " is more than"), std::string::npos)
+      << many.output;
 }
 
 // A domain box that the falling column leaves at once: the run must stop with exit code 3, name

@@ -2,6 +2,7 @@
 // restart checkpoint included), 3 numerical blow-up, 4 input/output failure, 5 interrupted with a
 // checkpoint written; 130 / 143 a second SIGINT / SIGTERM quit at once.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <omp.h>
@@ -56,7 +57,8 @@ std::string resume_command(int argc, char** argv) {
 }
 
 void print_warnings(const houle::CaseConfig& c) {
-  for (const auto& w : houle::case_warnings(c)) fmt::print(stderr, "warning: {}\n", w);
+  for (const auto& w : houle::case_warnings(c))
+    fmt::print(stderr, "warning: {}\n", w);
 }
 
 /// Particle count and initial time step estimate, for `houle check`.
@@ -69,7 +71,8 @@ template <int D> void describe_case(const houle::CaseConfig& c) {
     max_a = std::max(max_a, houle::norm(solver.acceleration()[i]));
     max_u = std::max(max_u, houle::norm(solver.particles().vel[i]));
   }
-  const double dt = std::min(houle::adaptive_time_step(o.limits, o.eps, o.c0, max_u, max_a), o.dt_max);
+  const double dt =
+      std::min(houle::adaptive_time_step(o.limits, o.eps, o.c0, max_u, max_a), o.dt_max);
   const double steps = std::ceil(c.simulation.t_end / dt);
   const double pairs_per_step = static_cast<double>(solver.pair_interactions());
   // A rough cost model, pair interactions per second and thread for a whole stage: 69 M measured
@@ -84,20 +87,23 @@ template <int D> void describe_case(const houle::CaseConfig& c) {
   fmt::print("  dx = {} m, eps = {:.6g} m, support 3 eps = {:.6g} m\n", o.dx, o.eps, 3 * o.eps);
   fmt::print("  c0 = {:.4g} m/s, water depth H = {:.4g} m\n", o.c0, houle::water_depth(c));
   fmt::print("  neighbours per particle {:.1f}\n",
-             pairs_per_step / static_cast<double>(std::max<std::size_t>(1, solver.particles().size())));
+             pairs_per_step /
+                 static_cast<double>(std::max<std::size_t>(1, solver.particles().size())));
   fmt::print("  initial dt = {:.3e} s, about {:.0f} steps to t_end = {} s\n", dt, steps,
              c.simulation.t_end);
-  fmt::print("  estimated run time {} on {} threads\n",
-             houle::app::ProgressReporter::format_seconds(seconds), omp_get_max_threads());
+  fmt::print("  estimated run time {} on {} thread{}\n",
+             houle::app::ProgressReporter::format_seconds(seconds), omp_get_max_threads(),
+             omp_get_max_threads() == 1 ? "" : "s");
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"houle: weakly compressible SPH for free-surface flows and wave impacts.\n"
-               "Run `houle run CASE.toml` to simulate a case, `houle check CASE.toml` to validate one."};
-  app.set_version_flag("--version", std::string("houle ") + houle::kVersion + " (" +
-                                        houle::kGitRevision + ")");
+  CLI::App app{
+      "houle: weakly compressible SPH for free-surface flows and wave impacts.\n"
+      "Run `houle run CASE.toml` to simulate a case, `houle check CASE.toml` to validate one."};
+  app.set_version_flag("--version",
+                       std::string("houle ") + houle::kVersion + " (" + houle::kGitRevision + ")");
   app.require_subcommand(1);
 
   std::string case_path, out_dir;
@@ -109,7 +115,10 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run a case and write its results");
   run->add_option("case", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out,-o", out_dir, "Output folder (default: [output] dir of the case)");
-  run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)");
+  // At most 4 threads per core (64 on a small machine): more is a typo, not a configuration.
+  const int max_threads = std::max(64, 4 * omp_get_num_procs());
+  run->add_option("--threads,-j", threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, max_threads));
   run->add_option("--set", overrides, "Override a case key: section.key=value (repeatable)")
       ->take_all();
   auto* restart_opt = run->add_option(
@@ -142,7 +151,14 @@ int main(int argc, char** argv) {
   if (const auto code = analyze_waves()) return *code;
   if (const auto code = render()) return *code;
   if (const auto code = analyze_solitary()) return *code;
-  if (threads > 0) omp_set_num_threads(threads);
+  if (threads > 0) {
+    omp_set_num_threads(threads);
+    if (threads > omp_get_num_procs() && world.is_root())
+      fmt::print(stderr,
+                 "warning: --threads {} is more than the {} cores of this machine: the threads "
+                 "share cores and the run is slower than on {}\n",
+                 threads, omp_get_num_procs(), omp_get_num_procs());
+  }
 
   houle::CaseConfig config;
   try {
@@ -155,8 +171,10 @@ int main(int argc, char** argv) {
 
   try {
     if (check->parsed()) {
-      if (config.simulation.dimension == 2) describe_case<2>(config);
-      else describe_case<3>(config);
+      if (config.simulation.dimension == 2)
+        describe_case<2>(config);
+      else
+        describe_case<3>(config);
       return 0;
     }
     houle::RunOptions opt;
@@ -169,8 +187,9 @@ int main(int argc, char** argv) {
     if (world.is_root()) { // parallel: the root process reports
       opt.on_progress = houle::app::ProgressReporter(isatty(STDERR_FILENO) != 0);
       opt.on_note = [](const std::string& m) { fmt::print(stderr, "{}\n", m); };
-      fmt::print(stderr, "houle {}: running {} into {}/ on {} threads{}\n", houle::kVersion,
+      fmt::print(stderr, "houle {}: running {} into {}/ on {} thread{}{}\n", houle::kVersion,
                  case_path, opt.out_dir.string(), omp_get_max_threads(),
+                 omp_get_max_threads() == 1 ? "" : "s",
                  world.size() > 1 ? fmt::format(" x {} processes", world.size()) : "");
     }
     const houle::RunSummary s = houle::run_case(config, opt);
@@ -188,7 +207,8 @@ int main(int argc, char** argv) {
                "wall crossings {}\nresults in {}/ (particles.pvd opens in ParaView)\n",
                s.fluid_particles, s.steps, s.simulated_time,
                houle::app::ProgressReporter::format_seconds(s.wall_seconds),
-               1e-6 * static_cast<double>(s.fluid_particles * s.steps) / std::max(s.wall_seconds, 1e-9),
+               1e-6 * static_cast<double>(s.fluid_particles * s.steps) /
+                   std::max(s.wall_seconds, 1e-9),
                s.wall_crossings, s.out_dir.string());
     return 0;
   } catch (const houle::BlowUp& e) {
