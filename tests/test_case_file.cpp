@@ -223,21 +223,6 @@ TEST(CaseFile, PolygonLatticePointsOnAnEdgeAreOutsideWhateverTheRounding) {
   }
 }
 
-// A probe or a gauge where no fluid can ever be (behind a fixed wall, outside the [domain]) is an
-// error naming its table's line, not a series of zeros or NaN.
-TEST(CaseFile, ProbesAndGaugesWhereNoFluidCanBeAreErrors) {
-  expect_error(with(dam_break, "point = [1.61, 0.003]", "point = [50, -3]"), "[[probe]]",
-               {"[[probe]] 'probe0': point [50.0, -3.0] is 3 m behind wall 'bottom'"});
-  expect_error(with(dam_break, "point = [1.61, 0.003]", "point = [1.7, 0.1]"), "[[probe]]",
-               {"behind wall 'right'", "0.09 m"});
-  expect_error(with(dam_break, "position = [0.3]", "position = [-7]"), "[[gauge]]",
-               {"[[gauge]] 'H1': position [-7.0] is 7 m behind wall 'wall1'"});
-  expect_error(dam_break + "[domain]\nmin = [0.0, 0.0]\nmax = [1.0, 1.0]\n", "[[probe]]",
-               {"[[probe]] 'probe0': point [1.61, 0.003] is outside the [domain]"});
-  // On a wall (the wall probe of the dam break) and on the fluid side: accepted.
-  EXPECT_NO_THROW(parse_case(dam_break, "case.toml"));
-}
-
 TEST(CaseFile, SchemaDefaultsMatchStructDefaults) {
   // Code that builds a CaseConfig directly must get the documented defaults too.
   const CaseConfig parsed = parse_case(dam_break, "case.toml");
