@@ -81,6 +81,17 @@ void report(const char* what, const TankState& st) {
               static_cast<unsigned long long>(st.wall_crossings));
 }
 
+// The bounds of a settled still tank (the 2D test below states the figures they rest on).
+void expect_settled_at_rest(const TankState& st, double dx) {
+  const double rho0 = 1000.0;
+  EXPECT_NEAR(st.p_bottom, rho0 * kG * kDepth, 0.02 * rho0 * kG * kDepth);
+  EXPECT_NEAR(st.p_mid, rho0 * kG * 0.15, 0.01 * rho0 * kG * 0.15);
+  EXPECT_LT(st.max_speed, 0.001 * std::sqrt(kG * kDepth));
+  EXPECT_NEAR(st.surface_min, kDepth, 0.05 * dx);
+  EXPECT_NEAR(st.surface_max, kDepth, 0.05 * dx);
+  EXPECT_EQ(st.wall_crossings, 0U);
+}
+
 // After settling (t = 1 s, t sqrt(g/H) = 5.7), against the figures measured at 80c697a
 // (docs/validation/hydrostatic-tank.md): bottom pressure +1.74 % of rho0 g d, allowed 2 % (the
 // still-tank target); mid-depth +0.37 %, allowed 1 % (the discrete equilibrium is +0.5 %); max |u|
@@ -90,13 +101,7 @@ TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressure) {
   const double dx = 0.02;
   const TankState st = run_tank<2>(1.0, dx);
   report("still tank, t = 1 s", st);
-  const double rho0 = 1000.0;
-  EXPECT_NEAR(st.p_bottom, rho0 * kG * kDepth, 0.02 * rho0 * kG * kDepth);
-  EXPECT_NEAR(st.p_mid, rho0 * kG * 0.15, 0.01 * rho0 * kG * 0.15);
-  EXPECT_LT(st.max_speed, 0.001 * std::sqrt(kG * kDepth));
-  EXPECT_NEAR(st.surface_min, kDepth, 0.05 * dx);
-  EXPECT_NEAR(st.surface_max, kDepth, 0.05 * dx);
-  EXPECT_EQ(st.wall_crossings, 0U);
+  expect_settled_at_rest(st, dx);
 }
 
 // Energy budget (scheme.md 2): without the density flux the semi-discrete scheme conserves
@@ -137,13 +142,7 @@ TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressureIn3D) {
   const double dx = 0.02;
   const TankState st = run_tank<3>(1.0, dx);
   report("3D still tank, t = 1 s", st);
-  const double rho0 = 1000.0;
-  EXPECT_NEAR(st.p_bottom, rho0 * kG * kDepth, 0.02 * rho0 * kG * kDepth);
-  EXPECT_NEAR(st.p_mid, rho0 * kG * 0.15, 0.01 * rho0 * kG * 0.15);
-  EXPECT_LT(st.max_speed, 0.001 * std::sqrt(kG * kDepth));
-  EXPECT_NEAR(st.surface_min, kDepth, 0.05 * dx);
-  EXPECT_NEAR(st.surface_max, kDepth, 0.05 * dx);
-  EXPECT_EQ(st.wall_crossings, 0U);
+  expect_settled_at_rest(st, dx);
 }
 
 } // namespace
