@@ -190,9 +190,7 @@ template <int D> void pair_loop(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   Solver<D>& s = block<D>();
   NeighborView<D> view = s.build_view(0.0); // a copy: the pass keeps its sums in the view
-  const SolverOptions& o = s.options();
-  const FluidRatesOptions fo{o.eta_flux, o.flux_jump, o.rho0 / (o.c0 * o.c0), o.alpha_viscosity,
-                             o.eps};
+  const FluidRatesOptions& fo = s.fluid_rates_options();
   const std::size_t nf = s.particles().size();
   std::vector<Vec<D>> dudt(nf);
   std::vector<double> drhodt(nf);

@@ -7,6 +7,7 @@
 #include "probes/diagnostics.hpp"
 #include "probes/pressure_probe.hpp"
 #include "probes/surface_gauge.hpp"
+#include "scheme_variants.hpp"
 #include "shipped_case.hpp"
 #include "sim/case_setup.hpp"
 
@@ -143,6 +144,18 @@ TEST(HydrostaticTank, StaysAtRestWithHydrostaticPressureIn3D) {
   const TankState st = run_tank<3>(1.0, dx);
   report("3D still tank, t = 1 s", st);
   expect_settled_at_rest(st, dx);
+}
+
+// The still-tank rows of docs/validation/scheme-study.md: every scheme variant at H/dx = 15 to
+// t sqrt(g/H) = 100 (17.5 s):
+//   build/houle_tests --gtest_also_run_disabled_tests
+//   --gtest_filter=HydrostaticTank.DISABLED_SchemeStudy
+TEST(HydrostaticTank, DISABLED_SchemeStudy) {
+  const double t_end = 100.0 * std::sqrt(kDepth / kG);
+  for (const test::SchemeVariant& v : test::scheme_variants()) {
+    const TankState st = run_tank<2>(t_end, 0.02, v.overrides);
+    report(v.name, st);
+  }
 }
 
 } // namespace

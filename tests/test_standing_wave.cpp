@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "probes/diagnostics.hpp"
+#include "scheme_variants.hpp"
 #include "shipped_case.hpp"
 #include "sim/case_setup.hpp"
 
@@ -157,6 +158,17 @@ TEST(StandingWave, DISABLED_ResolutionAndSchemeTable) {
                         "simulation.c0_factor=20", "simulation.eps_over_dx=1.0"}) {
     std::printf("variant %s:\n", v);
     run_standing_wave(0.2, 0.3, 0.01, 0.0125, 6.0, {v});
+  }
+}
+
+// The standing-wave rows of docs/validation/scheme-study.md: every scheme variant at 24 layers
+// (dx = 0.0125 m), a = 0.01 m, 6 periods. About 1 min per variant on one core:
+//   build/houle_tests --gtest_also_run_disabled_tests
+//   --gtest_filter=StandingWave.DISABLED_SchemeStudy
+TEST(StandingWave, DISABLED_SchemeStudy) {
+  for (const test::SchemeVariant& v : test::scheme_variants()) {
+    std::printf("variant %s:\n", v.name);
+    run_standing_wave(0.2, 0.3, 0.01, 0.0125, 6.0, v.overrides);
   }
 }
 

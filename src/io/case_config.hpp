@@ -77,8 +77,10 @@ struct SimulationSpec {
 };
 
 struct SchemeSpec {
-  std::string density_diffusion = "rusanov"; ///< "rusanov" | "none"
+  std::string density_diffusion = "rusanov"; ///< "rusanov" | "delta" | "riemann" | "none"
   double eta_flux = 1.0;                     ///< coefficient of the Rusanov flux (scheme.md 2)
+  double delta = 0.1;                        ///< coefficient of delta-SPH (scheme.md 10)
+  double riemann_limiter = 0.0;              ///< Riemann dissipation's limiter (scheme.md 10)
   std::string flux_jump = "hydrostatic";     ///< "hydrostatic" | "plain" | "linear" (scheme.md 2)
   bool ghost_hydrostatic = true;             ///< hydrostatic ghost density (scheme.md 3)
   double artificial_viscosity = 0.0;         ///< Monaghan alpha; 0 = off

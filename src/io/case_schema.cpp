@@ -235,20 +235,40 @@ std::vector<KeySpec> make_keys() {
            .key = "density_diffusion",
            .kind = KeyKind::Choice,
            .default_text = "\"rusanov\"",
-           .description = "density diffusion term: the Rusanov flux of the paper, or none",
-           .choices = {"rusanov", "none"}}),
+           .description = "density diffusion term: the Rusanov flux of the paper (eta_flux c_ij "
+                          "r times the jump), delta-SPH (Antuono et al. 2010: 2 delta eps c0 "
+                          "times the jump), the Riemann solver's flux (Zhang et al. 2017: "
+                          "(rho_i/rho_bar) c_bar r times the jump), or none; each diffuses the "
+                          "jump of flux_jump",
+           .choices = {"rusanov", "delta", "riemann", "none"}}),
       bind<&SchemeSpec::eta_flux>(
           {.section = "scheme",
            .key = "eta_flux",
            .default_text = "1.0",
            .description = "coefficient of the Rusanov flux",
            .range = non_negative("a negative diffusion coefficient is anti-diffusion")}),
+      bind<&SchemeSpec::delta>(
+          {.section = "scheme",
+           .key = "delta",
+           .default_text = "0.1",
+           .description = "coefficient of the delta-SPH diffusion (density_diffusion = "
+                          "\"delta\"); 0.1 is the published value",
+           .range = non_negative("a negative diffusion coefficient is anti-diffusion")}),
+      bind<&SchemeSpec::riemann_limiter>(
+          {.section = "scheme",
+           .key = "riemann_limiter",
+           .default_text = "0.0",
+           .description = "slope k of the low-dissipation Riemann solver's limiter in the momentum "
+                          "equation (Zhang et al. 2017: 3): the pair pressure gains beta rho_bar "
+                          "c_bar du with beta = min(k max(du, 0) / c_bar, 1), du the approach "
+                          "speed; 0 turns it off",
+           .range = non_negative("a negative limiter would act in expansion")}),
       bind<&SchemeSpec::flux_jump>(
           {.section = "scheme",
            .key = "flux_jump",
            .kind = KeyKind::Choice,
            .default_text = "\"hydrostatic\"",
-           .description = "density jump the Rusanov flux diffuses: rho_j - rho_i less the "
+           .description = "density jump the density diffusion diffuses: rho_j - rho_i less the "
                           "hydrostatic difference (rho0/c0^2) g.(x_j - x_i) (\"hydrostatic\"), "
                           "the plain jump of the paper (\"plain\"), or the jump between the "
                           "states linearly reconstructed at the pair midpoint with the "

@@ -15,12 +15,11 @@
 
 namespace houle::parallel {
 
-/// The halo width: the kernel support 3 eps, doubled when the flux uses the density gradient
-/// (FluxJump::linear), because a halo particle's gradient must then come from a complete
-/// neighbourhood of its own.
-inline double halo_width(const SolverOptions& o, double support) {
-  const bool gradient = o.eta_flux != 0.0 && o.flux_jump == FluxJump::linear;
-  return gradient ? 2.0 * support : support;
+/// The halo width: the kernel support 3 eps, doubled when a term of the scheme reads the density
+/// gradient (physics/evaluate_rates.hpp), because a halo particle's gradient must then come from
+/// a complete neighbourhood of its own.
+template <int D> double halo_width(const FluidRatesOptions& scheme, double support) {
+  return needs_density_gradient<D>(scheme) ? 2.0 * support : support;
 }
 
 /// `rebalance`: when the slab bounds are recomputed from the measured cost during the run.
@@ -45,7 +44,7 @@ void decompose(Solver<D>& solver, const Communicator& comm, RebalanceOptions reb
     coords.push_back(x[axis]);
   auto domain = std::make_shared<SlabDomain<D>>(
       comm, axis, slab_bounds(std::move(coords), comm.size()),
-      halo_width(solver.options(), solver.kernel().radius()), rebalance);
+      halo_width<D>(solver.fluid_rates_options(), solver.kernel().radius()), rebalance);
   std::vector<std::uint32_t> keep;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (domain->owns(p.pos[i])) keep.push_back(static_cast<std::uint32_t>(i));

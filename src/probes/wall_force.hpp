@@ -24,12 +24,12 @@
 #include "integrate/ssp_runge_kutta.hpp"
 #include "kernels/truncated_gaussian.hpp"
 #include "neighbors/neighbor_view.hpp"
-#include "physics/fluid_rates.hpp"
+#include "physics/evaluate_rates.hpp"
 
 namespace houle {
 
 namespace detail {
-template <int D, bool Viscosity>
+template <class Rates, int D>
 void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
                       const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
                       const FluidRatesOptions& opt, const std::vector<Wall<D>>& walls,
@@ -43,24 +43,25 @@ void wall_forces(const NeighborView<D>& v, const GhostSet<D>& g, const std::vect
                  const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
                  const FluidRatesOptions& opt, std::vector<Vec<D>>& force) {
   force.assign(walls.size(), Vec<D>::zero());
-  if (opt.alpha_viscosity > 0.0)
-    detail::add_ghost_forces<D, true>(v, g, kernel, gravity, opt, walls, force);
-  else
-    detail::add_ghost_forces<D, false>(v, g, kernel, gravity, opt, walls, force);
+  // The momentum sums do not depend on the density diffusion (it only writes density rates).
+  FluidRatesOptions momentum = opt;
+  momentum.diffusion = Diffusion::none;
+  with_fluid_rates<D>(momentum, [&]<class Rates>() {
+    detail::add_ghost_forces<Rates>(v, g, kernel, gravity, opt, walls, force);
+  });
 }
 
 namespace detail {
 
-template <int D, bool Viscosity>
+template <class Rates, int D>
 void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
                       const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
                       const FluidRatesOptions& opt, const std::vector<Wall<D>>& walls,
                       std::vector<Vec<D>>& force) {
-  // FluidRates provides the pair formula only; its outputs are never written (no finish call).
-  // The momentum sums do not depend on the density flux, hence JumpForm::none.
+  // The scheme's rates provide the pair formula only; their outputs are never written (no finish
+  // call), and only the momentum sums are read.
   std::vector<Vec<D>> unused_dudt;
   std::vector<double> unused_drhodt;
-  using Rates = FluidRates<D, JumpForm::none, Viscosity>;
   const Rates rates(v, gravity, opt, unused_dudt, unused_drhodt);
   for (std::uint32_t k = 0; k < v.size(); ++k) {
     if (!v.is_ghost(k)) continue;

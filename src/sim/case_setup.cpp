@@ -173,7 +173,14 @@ template <int D> Solver<D> make_solver(const CaseConfig& c) {
   o.integrator = s.integrator;
   o.limits = {s.cfl, s.force_factor};
   if (s.dt_max) o.dt_max = *s.dt_max;
-  o.eta_flux = c.scheme.density_diffusion == "none" ? 0.0 : c.scheme.eta_flux;
+  const std::string& diffusion = c.scheme.density_diffusion;
+  o.diffusion = diffusion == "delta"     ? Diffusion::delta
+                : diffusion == "riemann" ? Diffusion::riemann
+                : diffusion == "none"    ? Diffusion::none
+                                         : Diffusion::rusanov;
+  o.eta_flux = c.scheme.eta_flux;
+  o.delta = c.scheme.delta;
+  o.riemann_limiter = c.scheme.riemann_limiter;
   o.flux_jump = c.scheme.flux_jump == "linear"  ? FluxJump::linear
                 : c.scheme.flux_jump == "plain" ? FluxJump::plain
                                                 : FluxJump::hydrostatic;

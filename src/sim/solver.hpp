@@ -47,6 +47,15 @@ struct SolverOptions {
   FluxJump flux_jump = FluxJump::hydrostatic;
   bool ghost_hydrostatic = true;
   double alpha_viscosity = 0.0;
+  Diffusion diffusion = Diffusion::rusanov; ///< the density-diffusion term (scheme.md 2, 10)
+  double delta = 0.1;                       ///< delta-SPH coefficient
+  double riemann_limiter = 0.0;             ///< Riemann dissipation's limiter slope; 0 = off
+
+  /// The pair terms' options of this scheme (physics/evaluate_rates.hpp lists the schemes).
+  FluidRatesOptions fluid_rates() const {
+    return {eta_flux,  flux_jump, rho0 / (c0 * c0), alpha_viscosity, eps,
+            diffusion, delta,     riemann_limiter};
+  }
 };
 
 template <int D> class Solver {
@@ -54,8 +63,8 @@ public:
   Solver(ParticleSet<D> particles, std::vector<Wall<D>> walls, const Vec<D>& gravity,
          const SolverOptions& opt, const Vec<D>& domain_min, const Vec<D>& domain_max)
       : p_(std::move(particles)), walls_(std::move(walls)), g_(gravity), opt_(opt),
-        kernel_(opt.eps), eos_(opt.rho0, opt.c0), stages_(ssp_stages(opt.integrator)),
-        domain_min_(domain_min), domain_max_(domain_max) {
+        kernel_(opt.eps), eos_(opt.rho0, opt.c0), scheme_(opt.fluid_rates()),
+        stages_(ssp_stages(opt.integrator)), domain_min_(domain_min), domain_max_(domain_max) {
     dudt_.resize(p_.size());
     drhodt_.resize(p_.size());
     crossing_stats_.per_wall.assign(walls_.size(), 0);
@@ -159,10 +168,7 @@ public:
   /// The ghosts of the last view built (their order is the view's input order after the fluid).
   const GhostSet<D>& ghosts() const { return ghosts_; }
   std::span<const SspStage> stages() const { return stages_; }
-  FluidRatesOptions fluid_rates_options() const {
-    return {opt_.eta_flux, opt_.flux_jump, opt_.rho0 / (opt_.c0 * opt_.c0), opt_.alpha_viscosity,
-            opt_.eps};
-  }
+  const FluidRatesOptions& fluid_rates_options() const { return scheme_; }
 
   /// Evaluates the right-hand side (dudt, drhodt) of the current particles at time t.
   void compute_rates(double t) {
@@ -330,6 +336,7 @@ private:
   SolverOptions opt_;
   TruncatedGaussian<D> kernel_;
   TaitEos eos_;
+  FluidRatesOptions scheme_; ///< built once from opt_
   std::span<const SspStage> stages_;
   Vec<D> domain_min_, domain_max_;
 

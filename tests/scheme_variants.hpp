@@ -1,0 +1,42 @@
+#pragma once
+// The scheme variants of the study in docs/validation/scheme-study.md: each a name and the case
+// overrides that select it (docs/scheme.md 2 and 2.1). The disabled *.DISABLED_SchemeStudy tests
+// run every case of the study with each of them.
+#include <string>
+#include <vector>
+
+namespace houle::test {
+
+struct SchemeVariant {
+  const char* name;
+  std::vector<std::string> overrides;
+};
+
+inline std::vector<SchemeVariant> scheme_variants() {
+  return {
+      {"paper (Rusanov, plain jump, mirror ghosts)",
+       {"scheme.flux_jump=\"plain\"", "scheme.ghost_hydrostatic=false"}},
+      {"default (Rusanov, hydrostatic jump)", {}},
+      {"Rusanov, linear jump", {"scheme.flux_jump=\"linear\""}},
+      {"no density diffusion", {"scheme.density_diffusion=\"none\""}},
+      {"delta-SPH 0.1, linear jump",
+       {"scheme.density_diffusion=\"delta\"", "scheme.flux_jump=\"linear\""}},
+      {"delta-SPH 0.1, hydrostatic jump", {"scheme.density_diffusion=\"delta\""}},
+      {"Riemann flux + limiter 3, hydrostatic jump",
+       {"scheme.density_diffusion=\"riemann\"", "scheme.riemann_limiter=3"}},
+      {"Riemann flux + limiter 3, linear jump",
+       {"scheme.density_diffusion=\"riemann\"", "scheme.riemann_limiter=3",
+        "scheme.flux_jump=\"linear\""}},
+      {"delta-SPH linear + Riemann limiter 3",
+       {"scheme.density_diffusion=\"delta\"", "scheme.flux_jump=\"linear\"",
+        "scheme.riemann_limiter=3"}},
+      {"delta-SPH linear, eps/dx 1.6",
+       {"scheme.density_diffusion=\"delta\"", "scheme.flux_jump=\"linear\"",
+        "simulation.eps_over_dx=1.6"}},
+      {"delta-SPH linear + limiter 3, eps/dx 1.6",
+       {"scheme.density_diffusion=\"delta\"", "scheme.flux_jump=\"linear\"",
+        "scheme.riemann_limiter=3", "simulation.eps_over_dx=1.6"}},
+  };
+}
+
+} // namespace houle::test
