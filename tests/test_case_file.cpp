@@ -571,3 +571,49 @@ TEST(CaseFile, EveryKeyIsDocumented) {
 
 } // namespace
 } // namespace houle
+
+namespace houle {
+namespace {
+
+// scheme.preset: "houle" is the schema's defaults written out (so the two cannot drift apart),
+// every preset gives every other [scheme] key, "paper" selects the seed paper's scheme, and a key
+// the case gives wins over its preset.
+TEST(CaseFile, SchemePresetsAreCompleteAndAKeyGivenWins) {
+  const auto& presets = scheme_presets();
+  ASSERT_FALSE(presets.empty());
+  EXPECT_EQ(presets.front().name, find_key("scheme", "preset")->default_text.substr(1, 5));
+  for (const KeySpec* k : section_keys("scheme")) {
+    if (k->key == "preset") continue;
+    for (const SchemePreset& p : presets) {
+      std::size_t found = 0;
+      for (const auto& [key, literal] : p.values)
+        if (key == k->key) {
+          ++found;
+          if (&p == &presets.front()) EXPECT_EQ(literal, k->default_text) << k->key;
+        }
+      EXPECT_EQ(found, 1U) << "preset " << p.name << " must give scheme." << k->key << " once";
+    }
+  }
+  const CaseConfig houle_default = parse_case(dam_break, "case.toml");
+  EXPECT_EQ(houle_default.scheme.flux_jump, "hydrostatic");
+  EXPECT_TRUE(houle_default.scheme.ghost_hydrostatic);
+  const CaseConfig paper = parse_case(dam_break + "\n[scheme]\npreset = \"paper\"\n", "case.toml");
+  EXPECT_EQ(paper.scheme.flux_jump, "plain");
+  EXPECT_FALSE(paper.scheme.ghost_hydrostatic);
+  EXPECT_EQ(paper.scheme.density_diffusion, "rusanov");
+  const CaseConfig mixed = parse_case(
+      dam_break + "\n[scheme]\npreset = \"paper\"\nflux_jump = \"linear\"\n", "case.toml");
+  EXPECT_EQ(mixed.scheme.flux_jump, "linear");
+  EXPECT_FALSE(mixed.scheme.ghost_hydrostatic);
+  try {
+    parse_case(dam_break + "\n[scheme]\npreset = \"best\"\n", "case.toml");
+    ADD_FAILURE() << "an unknown preset must be refused";
+  } catch (const CaseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("preset"), std::string::npos) << what;
+    EXPECT_NE(what.find("paper"), std::string::npos) << what;
+  }
+}
+
+} // namespace
+} // namespace houle

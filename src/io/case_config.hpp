@@ -77,6 +77,7 @@ struct SimulationSpec {
 };
 
 struct SchemeSpec {
+  std::string preset = "houle";              ///< defaults of the other keys (io/case_schema.cpp)
   std::string density_diffusion = "rusanov"; ///< "rusanov" | "delta" | "riemann" | "none"
   double eta_flux = 1.0;                     ///< coefficient of the Rusanov flux (scheme.md 2)
   double delta = 0.1;                        ///< coefficient of delta-SPH (scheme.md 10)

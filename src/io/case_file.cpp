@@ -531,12 +531,32 @@ KeyValue literal_default(const KeySpec& key) {
   }
 }
 
+/// The preset's literal for `key`, or nullptr.
+const std::string_view* preset_literal(const SchemePreset* preset, std::string_view key) {
+  if (preset == nullptr) return nullptr;
+  for (const auto& [k, v] : preset->values)
+    if (k == key) return &v;
+  return nullptr;
+}
+
 void CaseReader::read_section(const Place& p, KeyTarget target) {
   const toml::table* table = table_of(p);
+  // [scheme]: the preset, read first, gives the defaults of the keys the case leaves out.
+  const SchemePreset* preset = nullptr;
+  if (p.section == "scheme") {
+    const KeySpec* key = find_key("scheme", "preset");
+    const toml::node* node = table ? table->get("preset") : nullptr;
+    const KeyValue v = node ? read_value(*node, *key, p) : literal_default(*key);
+    preset = find_scheme_preset(std::get<std::string>(v));
+  }
   for (const auto* key : section_keys(p.section)) {
     const toml::node* node = table ? table->get(key->key) : nullptr;
     if (node != nullptr) {
       key->set(target, read_value(*node, *key, p));
+    } else if (const std::string_view* literal = preset_literal(preset, key->key)) {
+      KeySpec with_preset = *key;
+      with_preset.default_text = *literal;
+      key->set(target, literal_default(with_preset));
     } else if (key->presence == Presence::Literal) {
       key->set(target, literal_default(*key));
     } else if (key->presence == Presence::Required) {

@@ -230,6 +230,16 @@ std::vector<KeySpec> make_keys() {
                                      .description = "upper bound on the time step",
                                      .range = positive("the time step must be positive")}),
       // [scheme]
+      bind<&SchemeSpec::preset>(
+          {.section = "scheme",
+           .key = "preset",
+           .kind = KeyKind::Choice,
+           .default_text = "\"houle\"",
+           .description = "a named set of defaults for the other [scheme] keys, each of which a "
+                          "case may still give: \"houle\" (the defaults listed here) or "
+                          "\"paper\" (the seed paper's scheme: flux_jump = \"plain\", "
+                          "ghost_hydrostatic = false)",
+           .choices = {"houle", "paper"}}),
       bind<&SchemeSpec::density_diffusion>(
           {.section = "scheme",
            .key = "density_diffusion",
@@ -712,6 +722,42 @@ std::vector<const KeySpec*> section_keys(std::string_view section) {
     }
   }
   return out;
+}
+
+const std::vector<SchemePreset>& scheme_presets() {
+  // "houle" is the schema's defaults written out; "paper" is the scheme of the seed paper (Lu et
+  // al. 2013): the Rusanov flux of the plain density jump, mirror ghosts with the source's density.
+  static const std::vector<SchemePreset> presets{
+      {"houle",
+       "houle's default: the schema's defaults of every [scheme] key",
+       {{"density_diffusion", "\"rusanov\""},
+        {"eta_flux", "1.0"},
+        {"delta", "0.1"},
+        {"riemann_limiter", "0.0"},
+        {"flux_jump", "\"hydrostatic\""},
+        {"ghost_hydrostatic", "true"},
+        {"artificial_viscosity", "0.0"}}},
+      {"paper",
+       "the seed paper's scheme: Rusanov flux of the plain jump, eta_flux = 1, ghosts with the "
+       "density of their source",
+       {{"density_diffusion", "\"rusanov\""},
+        {"eta_flux", "1.0"},
+        {"delta", "0.1"},
+        {"riemann_limiter", "0.0"},
+        {"flux_jump", "\"plain\""},
+        {"ghost_hydrostatic", "false"},
+        {"artificial_viscosity", "0.0"}}},
+  };
+  return presets;
+}
+
+const SchemePreset* find_scheme_preset(std::string_view name) {
+  for (const auto& p : scheme_presets()) {
+    if (p.name == name) {
+      return &p;
+    }
+  }
+  return nullptr;
 }
 
 std::string describe_kind(const KeySpec& key) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <utility>
 #include <vector>
 
 #include "io/case_config.hpp"
@@ -97,6 +98,18 @@ const SectionSpec* find_section(std::string_view name);
 const KeySpec* find_key(std::string_view section, std::string_view key);
 /// The keys of one section, in table order.
 std::vector<const KeySpec*> section_keys(std::string_view section);
+
+/// A named set of [scheme] defaults (`scheme.preset`): the TOML literals that replace the schema's
+/// defaults of the keys a case does not give. A key the case gives always wins.
+struct SchemePreset {
+  std::string_view name;
+  std::string_view description;
+  std::vector<std::pair<std::string_view, std::string_view>> values; ///< key -> TOML literal
+};
+/// Every preset; the first is the default (its values are the schema's own defaults).
+const std::vector<SchemePreset>& scheme_presets();
+/// The preset named `name`, or nullptr.
+const SchemePreset* find_scheme_preset(std::string_view name);
 
 /// Human-readable type of a key ("number", "array of 2 or 3 numbers", ...), for docs and errors.
 std::string describe_kind(const KeySpec& key);

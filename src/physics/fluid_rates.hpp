@@ -49,11 +49,11 @@ public:
         drhodt_(drhodt) {}
 
   /// The sum of the terms' shares for one pair.
-  PairShare share(const PairState<D>& s) const {
+  static PairShare share(const std::tuple<Terms...>& terms, const PairState<D>& s) {
     // -0 is the identity of floating-point addition (+0 is not, for -0), so the first term's
     // share is copied exactly and the compiler drops the additions to it.
     PairShare out{-0.0, -0.0, -0.0, -0.0};
-    std::apply([&](const auto&... t) { (t.add(s, out), ...); }, terms_);
+    std::apply([&](const auto&... t) { (t.add(s, out), ...); }, terms);
     return out;
   }
 
@@ -68,9 +68,9 @@ public:
       s.x[k] = xij[k];
       s.u_x += (v_.u[k][j] - v_.u[k][i]) * xij[k];
     }
-    s.i = side(v_.rho.data(), v_.vol.data(), gradient_data(), i);
-    s.j = side(v_.rho.data(), v_.vol.data(), gradient_data(), j);
-    const PairShare sh = share(s);
+    load_side<D, kNeedsGradient>(s.i, v_.eos, v_.rho.data(), v_.vol.data(), gradient_data(), i);
+    load_side<D, kNeedsGradient>(s.j, v_.eos, v_.rho.data(), v_.vol.data(), gradient_data(), j);
+    const PairShare sh = share(terms_, s);
     const double fi = sh.mom_i * f * s.j.vol, fj = sh.mom_j * f * s.i.vol;
     for (int k = 0; k < D; ++k) {
       si[k] += xij[k] * fi;
@@ -128,9 +128,6 @@ private:
   const double* gradient_data() const {
     return v_.grad_rho.empty() ? nullptr : v_.grad_rho.data()->c.data();
   }
-  PairSide<D> side(const double* rho, const double* vol, const double* grad, std::size_t k) const {
-    return load_side<D, kNeedsGradient>(v_.eos, rho, vol, grad, k);
-  }
 
   /// The vectors of range(): the entries of [first, last) (a multiple of kLanes), those outside
   /// [b, e) masked out. The sums of i are kept per lane over all the vectors and added up once at
@@ -156,7 +153,12 @@ private:
     double* __restrict s1 = sums + n;
     double* __restrict s2 = sums + (D - 1) * n;
     double* __restrict sd = sums + D * n;
-    const PairSide<D> side_i = side(rho, vol, grad, i);
+    // Local copies of the EOS and the terms' coefficients: the compiler then keeps them in
+    // registers across the loop instead of reloading them after every store to the sums.
+    const TaitEos eos = v_.eos;
+    const std::tuple<Terms...> terms = terms_;
+    PairSide<D> side_i;
+    load_side<D, kNeedsGradient>(side_i, eos, rho, vol, grad, i);
     const double fluid_i = src[i] < nf ? 1.0 : 0.0;
     const Vec<D> xi = v_.position(i), ui = v_.velocity(i);
     // Per-lane sums of i: momentum (D), density rate, pair count.
@@ -189,9 +191,9 @@ private:
         // A masked lane is given a distance beyond the support, hence F = 0.
         const double f = kernel.gradient_factor_or_zero(j >= b && j < e ? s.r2 : kBeyond);
         s.f = f;
-        s.i = side_i;
-        s.j = side(rho, vol, grad, j);
-        const PairShare sh = share(s);
+        copy_side(s.i, side_i);
+        load_side<D, kNeedsGradient>(s.j, eos, rho, vol, grad, j);
+        const PairShare sh = share(terms, s);
         const double fi = sh.mom_i * f * s.j.vol, fj = sh.mom_j * f * side_i.vol;
         acc[0][q] += s.x[0] * fi;
         acc[1][q] += s.x[1] * fi;

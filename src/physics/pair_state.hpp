@@ -56,6 +56,12 @@ struct PairShare {
   double rate_i = 0.0, rate_j = 0.0;
 };
 
+/// max and min of two values, as std::max / std::min give them (a when neither is larger), but by
+/// value: std::max returns a reference, and a reference to one of two struct members keeps GCC
+/// from turning the choice into a vector select (the pair loop then does not vectorise).
+inline double max_of(double a, double b) { return a < b ? b : a; }
+inline double min_of(double a, double b) { return b < a ? b : a; }
+
 /// What a term is built from.
 template <int D> struct TermSetup {
   const FluidRatesOptions& options;
@@ -64,17 +70,27 @@ template <int D> struct TermSetup {
 };
 
 /// Loads one side from the view's arrays: one function for the scalar and the vectorised path.
+/// It writes the fields one by one (an aggregate copy in the vectorised loop keeps GCC from
+/// vectorising it).
 template <int D, bool Gradient>
-inline PairSide<D> load_side(const TaitEos& eos, const double* rho, const double* vol,
-                             const double* grad, std::size_t k) {
-  PairSide<D> s;
+inline void load_side(PairSide<D>& s, const TaitEos& eos, const double* rho, const double* vol,
+                      const double* grad, std::size_t k) {
   s.rho = rho[k];
   s.vol = vol[k];
   s.p = eos.pressure(s.rho);
   s.c = eos.sound_speed(s.rho);
   for (int d = 0; d < D; ++d)
     s.grad[d] = Gradient ? grad[k * D + d] : 0.0;
-  return s;
+}
+
+/// Copies a side field by field (as load_side writes it).
+template <int D> inline void copy_side(PairSide<D>& to, const PairSide<D>& from) {
+  to.rho = from.rho;
+  to.vol = from.vol;
+  to.p = from.p;
+  to.c = from.c;
+  for (int d = 0; d < D; ++d)
+    to.grad[d] = from.grad[d];
 }
 
 } // namespace houle

@@ -9,7 +9,6 @@
 // compression, scaled by how fast the pair closes, and switches it off in expansion, so a wave's
 // smooth orbital motion is hardly damped while an impact is. rho_bar and c_bar are the pair's
 // means; the term is symmetric in i and j, so momentum is conserved.
-#include <algorithm>
 #include <cmath>
 
 #include "physics/pair_state.hpp"
@@ -22,9 +21,9 @@ template <int D> struct RiemannDissipation {
 
   void add(const PairState<D>& s, PairShare& out) const {
     // U_L - U_R; r2 = 0 only in a masked lane of the particle itself (u_x = 0 there).
-    const double du = s.u_x / std::sqrt(std::max(s.r2, 1e-300));
+    const double du = s.u_x / std::sqrt(max_of(s.r2, 1e-300));
     const double rho = 0.5 * (s.i.rho + s.j.rho), c = 0.5 * (s.i.c + s.j.c);
-    const double beta = std::min(k * std::max(du, 0.0) / c, 1.0);
+    const double beta = min_of(k * max_of(du, 0.0) / c, 1.0);
     const double m = beta * rho * c * du;
     out.mom_i += m;
     out.mom_j += m;
