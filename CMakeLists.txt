@@ -81,7 +81,7 @@ file(GLOB HOULE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(houle ${HOULE_APP_SOURCES})
 target_compile_options(houle PRIVATE ${HOULE_WARNINGS})
 target_link_libraries(houle PRIVATE houle_lib CLI11::CLI11)
-# `houle validate NAME` runs validation/NAME.py of this source tree.
+# `houle validate NAME` runs the module houle_tools.validation.NAME of this source tree's python/.
 target_compile_definitions(houle PRIVATE HOULE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 if(HOULE_BUILD_TESTS)
@@ -99,6 +99,8 @@ if(HOULE_BUILD_TESTS)
   # The category of each discovered test (theory, conservation, regression, interface), read by
   # ctest after the discovered tests; `make test` prints the count per category.
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_SOURCE_DIR}/tests/categories.cmake)
+  # The Python tools (python/houle_tools, docs/running.md) run as modules of their package.
+  set(HOULE_PY ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_SOURCE_DIR}/python /usr/bin/python3 -m)
   # Quick validations (docs/validation/): each driver exits non-zero when a target is missed.
   # They run through `houle validate NAME`, the documented command.
   add_test(NAME validation.wave_flume_quick
@@ -117,7 +119,7 @@ if(HOULE_BUILD_TESTS)
   # Quick solitary-wave validation (docs/validation/solitary.md): one run of
   # cases/solitary_wall_2d.toml on one thread; exits non-zero when a target is missed.
   add_test(NAME validate_solitary_quick
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/solitary.py --quick --threads 1
+    COMMAND ${HOULE_PY} houle_tools.validation.solitary --quick --threads 1
       --houle $<TARGET_FILE:houle> --out ${CMAKE_BINARY_DIR}/validation/solitary-quick)
   set_tests_properties(validate_solitary_quick PROPERTIES TIMEOUT 1800 LABELS "theory;validation")
   # Quick triangular-jet validation (docs/validation/triangular-jet.md): one angle, coarse; it
@@ -129,31 +131,32 @@ if(HOULE_BUILD_TESTS)
   set_tests_properties(validation.triangular_jet_quick PROPERTIES TIMEOUT 600
     LABELS "theory;validation")
   # Study files of `houle validate focused --study` (docs/validation/solitary.md): the reader's
-  # messages for bad input and the runner's checks (scripts/test_houle_study.py).
+  # messages for bad input and the runner's checks (python/tests/test_study.py).
   add_test(NAME validation.study_reader
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_houle_study.py
+    COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_study.py
       --houle $<TARGET_FILE:houle>)
   set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120 LABELS interface)
-  # The CSV reader of the Python tools (scripts/houle_csv.py): every malformed file is an error
-  # naming the file and the line; series houle wrote (results/) read back to the same numbers.
+  # The CSV reader of the Python tools (python/houle_tools/csv_reader.py): every malformed file is
+  # an error naming the file and the line; series houle wrote (results/) read back to the same
+  # numbers.
   add_test(NAME python.houle_csv
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_houle_csv.py)
+    COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_csv_reader.py)
   set_tests_properties(python.houle_csv PROPERTIES TIMEOUT 60 LABELS interface)
   # A tiny end-to-end study: two coarse runs of cases/focused_wall_2d.toml at once, analysed and
   # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails or a check of
-  # validation/focused.py's check_study() does not hold (one table row per grid point, study.csv
-  # = study.md, the focus distance and time given to the paddle, the impact found, the peak
-  # pressure below the water-hammer bound).
+  # houle_tools.validation.focused's check_study() does not hold (one table row per grid point,
+  # study.csv = study.md, the focus distance and time given to the paddle, the impact found, the
+  # peak pressure below the water-hammer bound).
   add_test(NAME validation.focused_study_tiny
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/focused.py
+    COMMAND ${HOULE_PY} houle_tools.validation.focused
       --study ${CMAKE_SOURCE_DIR}/tests/studies/focused_tiny.toml --houle $<TARGET_FILE:houle>
       --out ${CMAKE_BINARY_DIR}/validation/focused-study-tiny)
   set_tests_properties(validation.focused_study_tiny PROPERTIES TIMEOUT 600
     LABELS "interface;validation")
-  # The breaking rules of validation/focused.py (overturned columns, the impact type) on synthetic
-  # inputs whose answer is known (scripts/test_focused_breaking.py).
+  # The breaking rules of houle_tools.validation.focused (overturned columns, the impact type) on
+  # synthetic inputs whose answer is known (python/tests/test_focused_breaking.py).
   add_test(NAME validation.focused_breaking
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_focused_breaking.py)
+    COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_focused_breaking.py)
   set_tests_properties(validation.focused_breaking PROPERTIES TIMEOUT 60 LABELS theory)
   # Parallel runs against the serial run, particle by particle (docs/cluster.md).
   if(MPI_CXX_FOUND)
@@ -163,7 +166,7 @@ if(HOULE_BUILD_TESTS)
     endfunction()
     function(houle_mpi_test_named name case)
       add_test(NAME mpi.${name}
-        COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/mpi_compare.py
+        COMMAND ${HOULE_PY} houle_tools.mpi_compare
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-compare/${name} --processes 1 2 3 ${ARGN})
@@ -200,7 +203,7 @@ if(HOULE_BUILD_TESTS)
     function(houle_mpi_restart_test scenario case)
       get_filename_component(name ${case} NAME)
       add_test(NAME mpi.${scenario}.${name}
-        COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/mpi_restart.py
+        COMMAND ${HOULE_PY} houle_tools.mpi_restart
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-${scenario}/${name} --scenario ${scenario} ${ARGN})
@@ -249,7 +252,8 @@ if(HOULE_BUILD_BENCH)
   add_executable(houle_bench ${HOULE_BENCH_SOURCES})
   target_compile_options(houle_bench PRIVATE ${HOULE_WARNINGS})
   target_link_libraries(houle_bench PRIVATE houle_lib benchmark::benchmark)
-  # MPI latency and bandwidth for the efficiency model (bench/mpi_scaling.py, make bench-mpi).
+  # MPI latency and bandwidth for the efficiency model (houle_tools.bench.mpi_scaling, make
+  # bench-mpi).
   if(MPI_CXX_FOUND)
     add_executable(houle_mpi_pingpong bench/mpi/pingpong.cpp)
     target_compile_options(houle_mpi_pingpong PRIVATE ${HOULE_WARNINGS})

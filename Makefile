@@ -3,10 +3,12 @@ SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= $(shell nproc)
 HOULE := $(BUILD)/houle
+# The Python tools: modules of the package python/houle_tools, run from here (docs/running.md).
+PY := PYTHONPATH=$(CURDIR)/python /usr/bin/python3 -m
 
 # Debian packages the project needs (build, tests, benchmarks, plots).
 DEBIAN_PACKAGES := cmake make g++ git libtomlplusplus-dev libcli11-dev libfmt-dev \
-  nlohmann-json3-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib \
+  nlohmann-json3-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib python3-pytest \
   libcairo2-dev pkgconf fonts-dejavu-core \
   libopenmpi-dev openmpi-bin
 
@@ -43,7 +45,7 @@ test: build
 .PHONY: validate-wave-flume
 WAVE_FLUME_ARGS ?=
 validate-wave-flume: build
-	/usr/bin/python3 validation/wave_flume.py --houle $(HOULE) $(WAVE_FLUME_ARGS)
+	$(PY) houle_tools.validation.wave_flume --houle $(HOULE) $(WAVE_FLUME_ARGS)
 
 # The quick wave-flume validation on 2 processes against the serial one (docs/cluster.md): the
 # same table to 5e-3 relative, as the ctest validation.wave_flume_quick_mpi2. About 2 min of 2
@@ -51,9 +53,9 @@ validate-wave-flume: build
 # a load of 9).
 .PHONY: validate-wave-flume-mpi
 validate-wave-flume-mpi: build
-	/usr/bin/python3 validation/wave_flume.py --quick --threads 1 --houle $(HOULE) \
+	$(PY) houle_tools.validation.wave_flume --quick --threads 1 --houle $(HOULE) \
 	  --out $(BUILD)/validation/wave-flume-quick
-	/usr/bin/python3 validation/wave_flume.py --quick --threads 1 --mpi 2 --houle $(HOULE) \
+	$(PY) houle_tools.validation.wave_flume --quick --threads 1 --mpi 2 --houle $(HOULE) \
 	  --out $(BUILD)/validation/wave-flume-quick-np2 --compare-with $(BUILD)/validation/wave-flume-quick
 
 # Solitary waves on a wall (docs/validation/solitary.md): A/h = 0.1 .. 0.5, tables and figures in
@@ -61,14 +63,14 @@ validate-wave-flume-mpi: build
 .PHONY: validate-solitary
 SOLITARY_ARGS ?=
 validate-solitary: build
-	/usr/bin/python3 validation/solitary.py --houle $(HOULE) --threads 1 $(SOLITARY_ARGS)
+	$(PY) houle_tools.validation.solitary --houle $(HOULE) --threads 1 $(SOLITARY_ARGS)
 # Triangular-jet validation (docs/validation/triangular-jet.md): alpha = 30..80 deg at three
 # resolutions and c0 doubled; table and figures in results/triangular-jet/. About an hour of one
 # core; TRIANGULAR_JET_ARGS=--quick for the check that make test runs.
 .PHONY: validate-triangular-jet
 TRIANGULAR_JET_ARGS ?=
 validate-triangular-jet: build
-	/usr/bin/python3 validation/triangular_jet.py --houle $(HOULE) $(TRIANGULAR_JET_ARGS)
+	$(PY) houle_tools.validation.triangular_jet --houle $(HOULE) $(TRIANGULAR_JET_ARGS)
 
 bench: build
 	$(BUILD)/houle_bench --benchmark_counters_tabular=true
@@ -110,7 +112,7 @@ test-asan: deps
 .PHONY: bench-compare
 BENCH_COMPARE_ARGS ?=
 bench-compare: build
-	/usr/bin/python3 bench/compare.py --houle $(HOULE) $(BENCH_COMPARE_ARGS)
+	$(PY) houle_tools.bench.compare --houle $(HOULE) $(BENCH_COMPARE_ARGS)
 
 # Scaling across processes (docs/performance.md, "Across processes (MPI)"): strong and weak
 # scaling of the 2D dam break on 1-2 processes x 1-2 threads, the halo traffic, an MPI ping-pong,
@@ -118,9 +120,9 @@ bench-compare: build
 .PHONY: bench-mpi
 BENCH_MPI_ARGS ?=
 bench-mpi: build
-	/usr/bin/python3 bench/mpi_scaling.py --houle $(HOULE) --pingpong $(BUILD)/houle_mpi_pingpong \
+	$(PY) houle_tools.bench.mpi_scaling --houle $(HOULE) --pingpong $(BUILD)/houle_mpi_pingpong \
 	  --out results/mpi-scaling $(BENCH_MPI_ARGS)
-	/usr/bin/python3 bench/mpi_model.py results/mpi-scaling/scaling.json --out results/mpi-scaling/model.md
+	$(PY) houle_tools.bench.mpi_model results/mpi-scaling/scaling.json --out results/mpi-scaling/model.md
 
 format:
 	clang-format -i $$(git ls-files 'src/*.[ch]pp' 'tests/*.cpp' 'bench/*.cpp' 'fuzz/*.cpp')

@@ -11,7 +11,7 @@ echo
 # The colour range of the still-water pressure (rho g H = 2.9 kPa): the impact spikes on the wall,
 # up to ten times more, would otherwise leave the water one colour.
 "$houle" render "$out" --field pressure --range 0 4000
-/usr/bin/python3 scripts/plot_series.py "$out"
+PYTHONPATH="$(dirname "$0")/../python" /usr/bin/python3 -m houle_tools.plot_series "$out"
 echo
 echo "Demo finished. Results are in $out/:"
 echo "  $out/particles.pvd    particles over time (open in ParaView)"

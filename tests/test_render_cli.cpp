@@ -1,4 +1,4 @@
-// `houle render` and scripts/plot_series.py end to end on a short dam-break run: frames of every
+// `houle render` and houle_tools.plot_series end to end on a short dam-break run: frames of every
 // snapshot, exit code 2 for a bad field or a folder without a run, 4 for a damaged snapshot
 // (named in the message); the plot script writes one PNG per series and rejects a malformed CSV.
 #include <array>
@@ -105,10 +105,12 @@ TEST_F(RenderCli, AnimationHoldsEveryFrameWhenFfmpegIsPresent) {
 }
 
 TEST_F(RenderCli, PlotScriptWritesOnePngPerSeries) {
-  const std::string script = std::string(HOULE_SOURCE_DIR) + "/scripts/plot_series.py";
+  // The tool runs as a module of the package python/houle_tools (docs/running.md).
+  const std::string script = "PYTHONPATH=" + std::string(HOULE_SOURCE_DIR) +
+                             "/python /usr/bin/python3 -m houle_tools.plot_series";
   const fs::path plots = dir_ / "plots";
   const Result r =
-      shell("/usr/bin/python3 " + script + " " + out().string() + " --out " + plots.string());
+      shell(script + " " + out().string() + " --out " + plots.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(is_png(plots / "probes.png"));
   EXPECT_TRUE(is_png(plots / "gauges.png"));
@@ -117,7 +119,7 @@ TEST_F(RenderCli, PlotScriptWritesOnePngPerSeries) {
   const fs::path bad = dir_ / "bad";
   fs::create_directories(bad);
   std::ofstream(bad / "probes.csv") << "time,a\n0,1\n0.1,x\n";
-  const Result e = shell("/usr/bin/python3 " + script + " " + bad.string());
+  const Result e = shell(script + " " + bad.string());
   EXPECT_EQ(e.code, 2) << e.output;
   EXPECT_NE(e.output.find("probes.csv:3"), std::string::npos) << e.output;
   EXPECT_FALSE(fs::exists(bad / "plots" / "probes.png"));

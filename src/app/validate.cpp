@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
@@ -30,13 +31,14 @@ int run(const Args& a) {
   namespace fs = std::filesystem;
   std::string file = a.name;
   std::replace(file.begin(), file.end(), '-', '_');
-  const fs::path dir = fs::path(HOULE_SOURCE_DIR) / "validation";
+  const fs::path tools = fs::path(HOULE_SOURCE_DIR) / "python";
+  const fs::path dir = tools / "houle_tools" / "validation";
   const fs::path script = dir / (file + ".py");
   if (file.find('/') != std::string::npos || !fs::is_regular_file(script)) {
     std::vector<std::string> known;
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".py") {
+      if (e.path().extension() == ".py" && e.path().stem() != "__init__") {
         std::string n = e.path().stem().string();
         std::replace(n.begin(), n.end(), '_', '-');
         known.push_back(n);
@@ -48,7 +50,7 @@ int run(const Args& a) {
   }
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  std::vector<std::string> argv{kPython, script.string()};
+  std::vector<std::string> argv{kPython, "-m", "houle_tools.validation." + file};
   if (!ec) {
     argv.push_back("--houle");
     argv.push_back(self.string());
@@ -58,6 +60,9 @@ int run(const Args& a) {
   for (auto& s : argv)
     c_argv.push_back(s.data());
   c_argv.push_back(nullptr);
+  const char* old = std::getenv("PYTHONPATH");
+  const std::string path = old && *old ? tools.string() + ":" + old : tools.string();
+  setenv("PYTHONPATH", path.c_str(), 1);
   execv(kPython, c_argv.data());
   fmt::print(stderr, "error: cannot run {}: {}\n", kPython, std::strerror(errno));
   return kExitBadInput;

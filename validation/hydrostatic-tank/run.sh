@@ -20,4 +20,4 @@ run plain_jump cases/hydrostatic_tank_2d.toml --set 'scheme.flux_jump="plain"'
 run no_ghost_hydrostatic cases/hydrostatic_tank_2d.toml --set scheme.ghost_hydrostatic=false
 run half_dt cases/hydrostatic_tank_2d.toml --set simulation.cfl=0.15
 run closed_box "$here/closed_box_2d.toml"
-/usr/bin/python3 "$here/table.py" "$out" | tee "$out/table.md"
+PYTHONPATH="$here/../../python${PYTHONPATH:+:$PYTHONPATH}" /usr/bin/python3 -m houle_tools.validation.hydrostatic_tank.table "$out" | tee "$out/table.md"

@@ -1,6 +1,6 @@
 """How the scripts start houle on several processes with Open MPI (docs/cluster.md): the
-launcher option, the command-line prefix and the environment. Used by scripts/mpi_compare.py,
-scripts/mpi_restart.py, validation/wave_flume.py and bench/mpi_scaling.py."""
+launcher option, the command-line prefix and the environment. Used by houle_tools.mpi_compare,
+houle_tools.mpi_restart, houle_tools.validation.wave_flume and houle_tools.bench.mpi_scaling."""
 import os
 
 

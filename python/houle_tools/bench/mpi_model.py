@@ -1,20 +1,20 @@
 #!/usr/bin/python3
 """Parallel-efficiency model of houle's slab decomposition (docs/performance.md, "Efficiency
-model"), from the figures bench/mpi_scaling.py measured on this machine and stated interconnect
+model"), from the figures houle_tools.bench.mpi_scaling measured on this machine and stated interconnect
 assumptions: per-step time of one process = compute (own particles, plus a small cost per halo
 particle) x load imbalance + halo exchanges (latency per message, bytes / bandwidth) + the
 global time-step reduction. Predicts the efficiency of a 3D flume of 10^8 particles on 64 and
 1024 processes, with slabs (as now) and with a 2D grid of subdomains, with the all-to-all
 exchange of today and with neighbour-only messages.
 
-    /usr/bin/python3 bench/mpi_model.py results/mpi-scaling/scaling.json [--out model.md]
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.bench.mpi_model results/mpi-scaling/scaling.json [--out model.md]
 """
 import argparse
 import json
 import math
 import sys
 
-# --- inputs that are not measured by bench/mpi_scaling.py (each with its source) -------------
+# --- inputs that are not measured by houle_tools.bench.mpi_scaling (each with its source) -------------
 EPS_OVER_DX = 1.33          # houle's default eps (docs/scheme.md)
 HALO_LAYERS = 3 * EPS_OVER_DX  # halo width 3 eps in lattice layers (src/parallel/decompose.hpp)
 T3D_US = 20.1               # CPU us per particle-step, 3D, 1 thread (docs/performance.md, Scaling)
@@ -112,7 +112,7 @@ def main():
     p = m["pingpong"]
     c = check_2d(m)
     lines += [
-        "Measured on this machine (bench/mpi_scaling.py):", "",
+        "Measured on this machine (houle_tools.bench.mpi_scaling):", "",
         f"* compute: {base['loop_cpu_us_per_particle_step']:.2f} CPU us per particle-step in 2D "
         f"(strong case, 1 x 1); 3D: {T3D_US} us (docs/performance.md, Scaling);",
         f"* halo of the 2-process dam break: {c['measured']:.0f} particles per exchange, the face "

@@ -1,22 +1,22 @@
-#!/usr/bin/python3
-"""Tests of the study-file reader (scripts/houle_study.py) and of the study runner's input checks
-(validation/focused.py --study): bad input names the file, the line and the key, exits 2 and
-writes nothing; the earliest focus time agrees with the one houle enforces.
+"""Tests of the study-file reader (houle_tools/study.py) and of the study runner's input checks
+(houle_tools.validation.focused --study): bad input names the file, the line and the key, exits 2
+and writes nothing; the earliest focus time agrees with the one houle enforces.
 
-    /usr/bin/python3 scripts/test_houle_study.py [--houle build/houle]
+    PYTHONPATH=python /usr/bin/python3 -m pytest python/tests/test_study.py [--houle build/houle]
 """
 
+import os
 import subprocess
 import sys
 import tempfile
 import unittest
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-from houle_study import StudyError, earliest_focus_time, read_study  # noqa: E402
+import pytest
 
-HOULE = str(ROOT / "build" / "houle")
+from houle_tools import ROOT
+from houle_tools.study import StudyError, earliest_focus_time, read_study
+
 CASE = ROOT / "cases" / "focused_wall_2d.toml"
 
 GOOD = f"""# a study
@@ -112,8 +112,12 @@ class StudyAgainstHoule(unittest.TestCase):
     """Needs the houle binary: the Python focus-time rule against the parser's, and the runner's
     refusal of a grid value that houle refuses."""
 
+    @pytest.fixture(autouse=True)
+    def _houle(self, houle):
+        self.houle = houle
+
     def check(self, *sets):
-        cmd = [HOULE, "check", str(CASE)] + [x for s in sets for x in ("--set", s)]
+        cmd = [self.houle, "check", str(CASE)] + [x for s in sets for x in ("--set", s)]
         return subprocess.run(cmd, capture_output=True, text=True).returncode
 
     def test_earliest_focus_time_is_the_parsers(self):
@@ -129,17 +133,11 @@ class StudyAgainstHoule(unittest.TestCase):
             p = Path(d) / "s.toml"
             p.write_text(GOOD.replace("[1.0, 1.5, 2.0]", "[1.0, -1.5]")
                          .replace("jobs = 2", 'jobs = 2\nout = "never"'))
-            r = subprocess.run([sys.executable, str(ROOT / "validation" / "focused.py"), "--study",
-                                str(p), "--houle", HOULE], capture_output=True, text=True)
+            r = subprocess.run([sys.executable, "-m", "houle_tools.validation.focused", "--study",
+                                str(p), "--houle", self.houle], capture_output=True, text=True,
+                               env=dict(os.environ, PYTHONPATH=str(ROOT / "python")))
             self.assertEqual(r.returncode, 2, r.stderr)
             self.assertIn(f"{p}:10:", r.stderr)
             self.assertIn("focus_distance", r.stderr)
             self.assertFalse((Path(d) / "never").exists(), "bad input must write nothing")
 
-
-if __name__ == "__main__":
-    if "--houle" in sys.argv:
-        i = sys.argv.index("--houle")
-        HOULE = sys.argv[i + 1]
-        del sys.argv[i:i + 2]
-    unittest.main(verbosity=2)

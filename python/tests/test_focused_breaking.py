@@ -1,22 +1,18 @@
-#!/usr/bin/python3
-"""Tests of the breaking rules of validation/focused.py on synthetic inputs whose answer is known:
+"""Tests of the breaking rules of houle_tools.validation.focused on synthetic inputs whose answer
+is known:
 overturned_columns() (water over air: a column 2 dx wide whose particles leave a vertical gap of
 more than 3 dx with at least 3 particles above it) and classify() (the impact type from the
 breaking onset, the crest ratio and the distance of the onset to the wall; docstring there and
 docs/validation/solitary.md).
 
-    /usr/bin/python3 scripts/test_focused_breaking.py
+    PYTHONPATH=python /usr/bin/python3 -m pytest python/tests/test_focused_breaking.py
 """
 
-import sys
 import unittest
-from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "validation"))
-from focused import classify, overturned_columns  # noqa: E402
+from houle_tools.validation.focused import classify, overturned_columns
 
 DX = 0.01
 
@@ -129,6 +125,3 @@ class Classify(unittest.TestCase):
                   overturned_at_wall_at_peak=True)
         self.assertEqual(classify(f), ("overturning crest hits the wall", True))
 
-
-if __name__ == "__main__":
-    unittest.main(verbosity=2)

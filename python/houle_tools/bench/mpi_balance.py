@@ -7,7 +7,7 @@ the largest, mean and last imbalance of the measured cost (pair interactions of 
 per particle; a count, so the figures are the same on a busy machine and an idle one), the
 particles per process at the end, and the time in the exchanges (that one depends on the load).
 
-  /usr/bin/python3 bench/mpi_balance.py --houle build/houle --case cases/dam_break_2d.toml \\
+  PYTHONPATH=python /usr/bin/python3 -m houle_tools.bench.mpi_balance --houle build/houle --case cases/dam_break_2d.toml \\
       --processes 2 3 --out results/mpi-scaling/balance
 """
 import argparse
@@ -16,8 +16,7 @@ import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
-from mpi_launch import add_mpiexec_option, mpi_env, mpirun  # noqa: E402
+from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
 
 
 def main():
@@ -58,7 +57,7 @@ def main():
         table.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} | {r[5]:.3f} | {r[6]:.3f} | "
                      f"{r[7]:.3f} | {' / '.join(str(x) for x in r[8])} | {r[9]} | {r[10]:.1f} | "
                      f"{r[11]:.1f} |")
-    text = (f"Load balance of `{args.case}` {' '.join(args.sets)} (bench/mpi_balance.py; the "
+    text = (f"Load balance of `{args.case}` {' '.join(args.sets)} (houle_tools.bench.mpi_balance; the "
             "imbalance is max/mean of the measured cost at the checks, 'mean' weighted by the "
             "work: sum of the largest over sum of the mean costs).\n\n" + "\n".join(table) + "\n")
     tmp = os.path.join(args.out, "balance.md.tmp")

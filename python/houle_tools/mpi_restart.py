@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Checkpoints, restarts and interrupts of parallel runs against the uninterrupted serial run,
-particle by particle (by id) and series by series (scripts/mpi_compare.py; docs/cluster.md).
+particle by particle (by id) and series by series (houle_tools.mpi_compare; docs/cluster.md).
 Exits 1 when a difference passes its tolerance.
 
 --scenario restart: a run to t_end / 2 on N1 processes writes its final checkpoint, a run on N2
@@ -15,7 +15,7 @@ processes with exit code 2, before anything is written.
 all processes must stop at the same step, write the checkpoint and the outputs and exit with
 code 5; --resume on 2 processes then ends where the serial run ends, to --tolerance.
 
-  /usr/bin/python3 scripts/mpi_restart.py --houle build/houle --case cases/dam_break_2d.toml \\
+  PYTHONPATH=python /usr/bin/python3 -m houle_tools.mpi_restart --houle build/houle --case cases/dam_break_2d.toml \\
       --out /tmp/restart --scenario restart
 """
 import argparse
@@ -30,8 +30,8 @@ import time
 
 import numpy as np
 
-from mpi_compare import compare, first_dt, last_snapshot, by_id
-from mpi_launch import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.mpi_compare import by_id, compare, first_dt, last_snapshot
 
 
 def rank_pids(mpirun_pid):

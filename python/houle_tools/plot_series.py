@@ -2,7 +2,7 @@
 """Plots of a run's time series: OUT_DIR/probes.csv (wall pressure) and OUT_DIR/gauges.csv
 (free-surface elevation), one PNG each, every column against time (docs/render.md).
 
-    /usr/bin/python3 scripts/plot_series.py OUT_DIR [--out DIR] [--series probes gauges]
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.plot_series OUT_DIR [--out DIR] [--series probes gauges]
 
 Writes DIR/probes.png and DIR/gauges.png (default DIR = OUT_DIR/plots) atomically and prints
 their paths. Exit code 2 for a missing or malformed CSV, 4 when a file cannot be read or written.
@@ -19,7 +19,7 @@ import numpy as np
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from houle_csv import CsvError, read_csv  # noqa: E402
+from houle_tools.csv_reader import CsvError, read_csv  # noqa: E402
 
 SERIES = {
     "probes": ("pressure (Pa)", "Pressure probes"),
@@ -32,7 +32,7 @@ class BadInput(Exception):
 
 
 def read_series(path):
-    """The table of a series: a CSV file (scripts/houle_csv.py) whose first column is time,
+    """The table of a series: a CSV file (python/houle_tools/csv_reader.py) whose first column is time,
     followed by at least one other."""
     table = read_csv(path)
     if table.names[0] != "time" or len(table.names) < 2:

@@ -4,7 +4,7 @@ measures, and the MPI latency and bandwidth of this machine (docs/performance.md
 processes (MPI)").
 
     make bench-mpi                                   # everything below, about 5 min of 2 cores
-    /usr/bin/python3 bench/mpi_scaling.py --houle build/houle \\
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.bench.mpi_scaling --houle build/houle \\
         --pingpong build/houle_mpi_pingpong --out results/mpi-scaling [--steps 30] [--quick]
 
 * Strong scaling: bench/dambreak_2d_large.toml (a 1 m x 2 m water column, dx = 0.004 m,
@@ -17,7 +17,7 @@ Every run is timed from outside (wall time and CPU time of the whole command, se
 and from run.json (wall_time and cpu_time of the run loop; the halo and migration traffic the
 processes sent, "communication"). The load average (/proc/loadavg) is read before and after each
 run: on a shared machine the wall times mean little without it, the CPU times more. Runs go back
-to back. Writes scaling.json and tables.md in --out (the runs in --out/runs/); bench/mpi_model.py
+to back. Writes scaling.json and tables.md in --out (the runs in --out/runs/); houle_tools.bench.mpi_model
 turns scaling.json into the efficiency model.
 """
 import argparse
@@ -30,9 +30,9 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
-import mpi_launch  # noqa: E402
+from houle_tools import ROOT
+from houle_tools import mpi
+
 STRONG_CASE = ROOT / "bench" / "dambreak_2d_large.toml"
 
 
@@ -41,11 +41,11 @@ def loadavg():
 
 
 def mpi_env(threads):
-    return mpi_launch.mpi_env(threads, OMP_WAIT_POLICY="passive")
+    return mpi.mpi_env(threads, OMP_WAIT_POLICY="passive")
 
 
 def mpirun(args, processes):
-    return mpi_launch.mpirun(args.mpiexec, processes, bind_to_none=True)
+    return mpi.mpirun(args.mpiexec, processes, bind_to_none=True)
 
 
 def timed(cmd, env):
@@ -181,7 +181,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--houle", default=str(ROOT / "build" / "houle"))
     ap.add_argument("--pingpong", default=str(ROOT / "build" / "houle_mpi_pingpong"))
-    mpi_launch.add_mpiexec_option(ap)
+    mpi.add_mpiexec_option(ap)
     ap.add_argument("--out", default=str(ROOT / "results" / "mpi-scaling"))
     ap.add_argument("--steps", type=int, default=30, help="time steps per run (about)")
     ap.add_argument("--pingpong-repetitions", type=int, default=200)

@@ -21,11 +21,11 @@ snapshots, gauges and wall probes and writes OUT/focused.md, OUT/focused.json an
     impact (rule above wall_force()).
   - the impact type, by the rule of classify() (docstring there).
 
-    /usr/bin/python3 validation/focused.py --run --threads 1   # the shipped case, ~10 min of a core
-    /usr/bin/python3 validation/focused.py                     # re-analyse OUT/run
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.focused --run --threads 1   # the shipped case, ~10 min of a core
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.focused                     # re-analyse OUT/run
     houle validate focused --study validation/studies/focused_wall.toml   # the parameter study
 
-A study file (format: scripts/houle_study.py) names a base case, a grid over case keys and how
+A study file (format: python/houle_tools/study.py) names a base case, a grid over case keys and how
 many runs go at a time; --study checks it and every run's case before running any, then writes
 study.md, study.csv, study.json and peak_pressure_vs_focus.png in its out folder.
 """
@@ -34,24 +34,19 @@ import argparse
 import json
 import math
 import os
-import re
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "scripts"))
-from houle_csv import read_csv  # noqa: E402
-from houle_vtu import read_vtu  # noqa: E402
+from houle_tools import ROOT
+from houle_tools.csv_reader import read_csv
+from houle_tools.vtu_reader import read_vtu, snapshots
 
-ROOT = Path(__file__).resolve().parent.parent
 CASE = ROOT / "cases" / "focused_wall_2d.toml"
 G = 9.81
 RHO = 1000.0
-def snapshots(run_dir):
-    pvd = (run_dir / "particles.pvd").read_text()
-    return [(float(t), run_dir / f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', pvd)]
 
 
 def case_facts(run_dir):
@@ -299,15 +294,15 @@ def analyse(run_dir, out, quiet=False):
         f"`{cmd or run_dir}`: h = {h} m at the paddle, {facts['wall_depth']:.3f} m at the wall, "
         f"heights {facts['heights']} m, focus {facts['focus_distance']} m from the paddle at "
         f"t_f = {facts['focus_time']} s, wall at {xw} m ({(xw - facts['focus_distance']) / h:.1f} h "
-        f"beyond the focus), dx = {dx} m. Analysed by `/usr/bin/python3 validation/focused.py` "
+        f"beyond the focus), dx = {dx} m. Analysed by `PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.focused` "
         "(rules in its docstring and in docs/validation/solitary.md).", "",
         "| quantity | value |", "|---|---|",
-        f"| first overturned column | "
+        "| first overturned column | "
         + (f"t = {t_break:.3f} s, x = {x_break:.3f} m ({(xw - x_break) / h:.1f} h before the wall)"
            if t_break is not None else "none before the end of the run") + " |",
-        f"| first crest with u_x / c > 1 | "
+        "| first crest with u_x / c > 1 | "
         + (f"t = {t_kin:.3f} s, x = {x_kin:.3f} m" if t_kin is not None else "none") + " |",
-        f"| breaking onset (the earlier of the two) | "
+        "| breaking onset (the earlier of the two) | "
         + (f"t = {onset[0]:.3f} s, {xw - onset[1]:.3f} m = {(xw - onset[1]) / h_break:.2f} breaker "
            f"heights (H_b = {h_break:.3f} m) before the wall" if onset[0] is not None else "none") + " |",
         f"| largest crest u_x / c before the pressure peak | {f['crest_ratio_max']:.2f} |",
@@ -331,7 +326,7 @@ def plots(rows, facts, probes, t_peak, out, run_dir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    dx, h, xw = facts["dx"], facts["h"], facts["wall_x"]
+    h, xw = facts["h"], facts["wall_x"]
     # Snapshots around the impact: 6 frames up to the peak and 2 after.
     times = np.array([r["t"] for r in rows])
     k = int(np.searchsorted(times, t_peak))
@@ -389,7 +384,7 @@ def plots(rows, facts, probes, t_peak, out, run_dir):
 
 
 def study(a):
-    """The parameter study of a study file (scripts/houle_study.py): checks the file and every
+    """The parameter study of a study file (python/houle_tools/study.py): checks the file and every
     run's case (`houle check`) before it runs any, runs the grid `jobs` at a time, analyses each
     run with analyse() and writes OUT/study.md, study.csv, study.json and
     peak_pressure_vs_focus.png. Exit status 2 on bad input (nothing written), 1 when a run failed."""
@@ -399,7 +394,7 @@ def study(a):
     import tomllib
     from concurrent.futures import ThreadPoolExecutor
 
-    from houle_study import StudyError, earliest_focus_time, read_study, toml_value
+    from houle_tools.study import StudyError, earliest_focus_time, read_study, toml_value
 
     try:
         st = read_study(a.study)
@@ -585,7 +580,7 @@ def check_study(st, runs, done, out, i_pad, head):
     import csv
     import tomllib
 
-    from houle_study import toml_value
+    from houle_tools.study import toml_value
 
     made, failed = 0, 0
 
@@ -654,7 +649,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--run", action="store_true", help="run the case first")
     p.add_argument("--case", default=str(CASE), help="the case of --run (default %(default)s)")
-    p.add_argument("--study", help="a study file (scripts/houle_study.py): run and tabulate its grid")
+    p.add_argument("--study", help="a study file (python/houle_tools/study.py): run and tabulate its grid")
     p.add_argument("--analyze-only", action="store_true", help="study: re-analyse existing runs")
     p.add_argument("--houle", default=str(ROOT / "build" / "houle"))
     p.add_argument("--threads", type=int, default=0)

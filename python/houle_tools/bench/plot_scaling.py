@@ -3,7 +3,7 @@
 
     HOULE_BENCH_SCALING=1 OMP_NUM_THREADS=1 build/houle_bench --benchmark_filter=StepScaling \\
         --benchmark_out=results/performance/scaling.json --benchmark_out_format=json
-    /usr/bin/python3 bench/plot_scaling.py results/performance/scaling.json results/performance/scaling.png
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.bench.plot_scaling results/performance/scaling.json results/performance/scaling.png
 
 Prints a Markdown table (particles, neighbours, CPU and wall microseconds per particle-step) and
 writes the plot. The CPU time is the benchmark thread's (with one OpenMP thread: the whole work),

@@ -1,23 +1,20 @@
-#!/usr/bin/python3
-"""Tests of scripts/houle_csv.py: every malformed input is a CsvError naming the file, the line and
-what is wrong; a file that houle wrote reads back to the same numbers (results/, NaN included).
+"""Tests of houle_tools/csv_reader.py: every malformed input is a CsvError naming the file, the
+line and what is wrong; a file that houle wrote reads back to the same numbers (results/, NaN
+included).
 
-    /usr/bin/python3 scripts/test_houle_csv.py
+    PYTHONPATH=python /usr/bin/python3 -m pytest python/tests/test_csv_reader.py
 """
 import csv
 import math
 import os
-import sys
 import tempfile
 import unittest
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from houle_csv import CsvError, Table, read_csv  # noqa: E402
+from houle_tools import ROOT
+from houle_tools.csv_reader import CsvError, Table, read_csv
 
-ROOT = Path(__file__).resolve().parent.parent
 # Series written by houle and kept in results/: gauges with NaN (no fluid above the gauge while the
 # wave runs up the wall) and a diagnostics file (integer columns step and wall_crossings).
 WRITTEN = [ROOT / "results/solitary/force/runs/A0.50/gauges.csv",
@@ -150,6 +147,3 @@ class Reading(Files):
                 self.assertEqual(again.tobytes(), got.tobytes())
         self.assertTrue(np.isnan(read_csv(WRITTEN[0]).matrix()).any(), "the gauges hold NaN")
 
-
-if __name__ == "__main__":
-    unittest.main()

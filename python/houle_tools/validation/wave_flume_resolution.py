@@ -1,19 +1,19 @@
 #!/usr/bin/env python3
 """Resolution study of the full wave-flume validation (docs/validation/wave-flume.md).
 
-Reads the summary.json that `validation/wave_flume.py --dx DX --out DIR` wrote for each resolution
+Reads the summary.json that `houle_tools.validation.wave_flume --dx DX --out DIR` wrote for each resolution
 and writes, into the output folder, table.md (every frequency's errors at every resolution, with
 the observed order of convergence between the finest two) and errors_vs_dx.png.
 
-    /usr/bin/python3 validation/wave_flume_resolution.py \\
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.wave_flume_resolution \\
         results/wave-flume/resolution/full-dx0.025 results/wave-flume/resolution/full-dx0.0177 \\
         results/wave-flume --out results/wave-flume/resolution
 
 The runs themselves (about 5, 15 and 40 minutes of two cores):
 
-    /usr/bin/python3 validation/wave_flume.py --dx 0.025 --out results/wave-flume/resolution/full-dx0.025
-    /usr/bin/python3 validation/wave_flume.py --dx 0.0177 --out results/wave-flume/resolution/full-dx0.0177
-    /usr/bin/python3 validation/wave_flume.py                     # dx = 0.0125 m, results/wave-flume
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.wave_flume --dx 0.025 --out results/wave-flume/resolution/full-dx0.025
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.wave_flume --dx 0.0177 --out results/wave-flume/resolution/full-dx0.0177
+    PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.wave_flume                     # dx = 0.0125 m, results/wave-flume
 """
 import argparse
 import json
@@ -44,7 +44,7 @@ def order(e_coarse, e_fine, ratio):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("folders", nargs="+", help="results folders of validation/wave_flume.py")
+    ap.add_argument("folders", nargs="+", help="results folders of houle_tools.validation.wave_flume")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
     levels = sorted((load(f) + (f,) for f in args.folders), key=lambda x: -x[0])
@@ -61,9 +61,9 @@ def main():
     ]
     dxs = [dx for dx, _, _ in levels]
     lines = ["# Wave flume: the full validation at three resolutions\n",
-             "Made by `/usr/bin/python3 validation/wave_flume_resolution.py "
+             "Made by `PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.wave_flume_resolution "
              + " ".join(f for _, _, f in levels) + f" --out {args.out}` from the runs of "
-             "`validation/wave_flume.py --dx DX` (docs/validation/wave-flume.md). h = 0.305 m, "
+             "`houle_tools.validation.wave_flume --dx DX` (docs/validation/wave-flume.md). h = 0.305 m, "
              "a = 0.02 m. Order: observed order of convergence p (|error| ~ dx^p) between the "
              "finest two resolutions.\n"]
     header = ("| quantity | f (Hz) | " + " | ".join(f"dx = {dx:g} m (h/dx = {H / dx:.1f})"

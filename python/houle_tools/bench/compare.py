@@ -3,7 +3,7 @@
 one line per figure next to DualSPHysics 5.4's figures on a 2-core machine (docs/performance.md,
 "Against DualSPHysics").
 
-    bench/compare.py [--houle build/houle] [--threads 2] [--t-end 0.005] [--quick]
+    houle_tools.bench.compare [--houle build/houle] [--threads 2] [--t-end 0.005] [--quick]
 
 --quick runs the first 0.005 s only (about 5 % of the steps) and extrapolates the wall time to
 0.1 s with the measured steps per second and the full run's step count. When `perf` works, the run

@@ -1,15 +1,15 @@
-"""One run of the houle program for the validation drivers (validation/*.py): started from the
-source tree, its command line on the first line of its log file and its output after it; a
-failure stops the driver with the end of the log and the command that failed."""
+"""Running houle for the tools. run_logged(): one run for the validation drivers, started from
+the project tree (houle_tools.ROOT), its command line on the first line of its log file and its
+output after it; a failure stops the driver with the end of the log and the command that failed."""
 import subprocess
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from houle_tools import ROOT
 
 
 def run_logged(cmd, log, env=None):
-    """Runs `cmd` (a list of strings) in the source tree, stdout and stderr into the file `log`
+    """Runs `cmd` (a list of strings) in the project tree, stdout and stderr into the file `log`
     after a line "$ cmd"; `env` replaces the environment (None: this process's). A non-zero exit
     code writes the last 3000 characters of the log to stderr and exits naming the command."""
     with open(log, "w") as fh:

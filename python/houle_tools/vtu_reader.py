@@ -2,7 +2,7 @@
 (src/io/vtu_writer.cpp: VTK XML UnstructuredGrid, raw appended data, UInt64 block headers), or
 a .pvtu of a run on several processes (src/io/pvtu_writer.cpp), whose .vtu pieces, one per
 process, are read and joined in the order the .pvtu names them. Shared by the validation
-drivers, scripts/mpi_compare.py and bench/; run them with /usr/bin/python3 (numpy)."""
+drivers, houle_tools.mpi_compare and the benchmarks; run them with /usr/bin/python3 (numpy)."""
 import os
 import re
 

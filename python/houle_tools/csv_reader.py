@@ -2,7 +2,7 @@
 docs/running.md) for the Python tools: a header line of column names, then rows of numbers, `nan`, `inf` and `-inf`
 included. read_csv() checks the whole file and returns a Table: column name -> numpy array.
 
-    from houle_csv import CsvError, read_csv  # scripts/ is on sys.path
+    from houle_tools.csv_reader import CsvError, read_csv
 
     probes = read_csv("out/run/probes.csv")
     t = probes["time"]                        # one column

@@ -4,14 +4,14 @@ particle (by id): positions, velocities, densities of the last snapshot, and the
 diagnostics and wall-force series. On N > 1 processes it also checks the snapshot pieces: every
 snapshot is a .pvtu naming N .vtu pieces that together hold each particle of the serial run
 exactly once, each piece the particles of its process's slab. Exits 1 when a difference passes its
-tolerance or a check fails (docs/cluster.md). scripts/mpi_restart.py uses its comparison for restarts and interrupts.
+tolerance or a check fails (docs/cluster.md). houle_tools.mpi_restart uses its comparison for restarts and interrupts.
 
 The runs are short (--steps time steps' worth of simulated time, estimated from the case's first
 time step) so that the comparison is at round-off: the processes sum each particle's neighbours
 in another order than the serial run (the neighbour view is cell-sorted over a different set of
 particles), and SPH amplifies such round-off chaotically over long runs.
 
-  /usr/bin/python3 scripts/mpi_compare.py --houle build/houle --case cases/dam_break_2d.toml \
+  PYTHONPATH=python /usr/bin/python3 -m houle_tools.mpi_compare --houle build/houle --case cases/dam_break_2d.toml \
       --out /tmp/cmp --processes 1 2 3
 """
 import argparse
@@ -23,9 +23,9 @@ import sys
 
 import numpy as np
 
-from houle_csv import read_csv  # scripts/ is on sys.path
-from houle_vtu import pvtu_pieces, read_piece, read_vtu, snapshots  # scripts/ is on sys.path
-from mpi_launch import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.csv_reader import read_csv
+from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.vtu_reader import pvtu_pieces, read_piece, read_vtu, snapshots
 
 
 # --expect-balance-gain: the effect of the last rebalance of a run on several processes

@@ -1,0 +1,1 @@
+"""The benchmarks against other codes and across processes (docs/performance.md)."""
