@@ -23,10 +23,11 @@ any, so that bad input writes nothing.
 """
 
 import itertools
-import math
 import re
 import tomllib
 from pathlib import Path
+
+from houle_tools.wave_theory import G, goring
 
 STUDY_KEYS = {
     "case": "the base case file (string, relative to the study file)",
@@ -170,17 +171,13 @@ def read_study(path):
                  ft, float(fm), grid, lines)
 
 
-G = 9.81
-
-
 def earliest_focus_time(heights, depth, focus_distance, g=G):
     """The smallest focus time of piston_focused: every wave n leaves the paddle (its Goring
     trajectory starts, T_n/2 before its crest passes x = 0) after t = 0:
-    t_f >= max_n (x_f / c_n + T_n / 2), c_n = sqrt(g (h + A_n)), T_n = 2 (3.8 + A_n/h) / (kappa_n c_n),
-    kappa_n = sqrt(3 A_n / (4 h^3)) (scheme.md 6; src/waves/solitary.cpp)."""
+    t_f >= max_n (x_f / c_n + T_n / 2), c_n and T_n those of Goring's wave of height A_n
+    (wave_theory.goring; scheme.md 6; src/waves/solitary.cpp)."""
     t = 0.0
     for a in heights:
-        kappa = math.sqrt(3 * a / (4 * depth ** 3))
-        c = math.sqrt(g * (depth + a))
-        t = max(t, focus_distance / c + (3.8 + a / depth) / (kappa * c))
+        _, c, T = goring(a, depth, g)
+        t = max(t, focus_distance / c + T / 2)
     return t

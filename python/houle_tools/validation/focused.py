@@ -43,9 +43,9 @@ import numpy as np
 from houle_tools import ROOT
 from houle_tools.csv_reader import read_csv
 from houle_tools.vtu_reader import read_vtu, snapshots
+from houle_tools.wave_theory import G, long_wave_celerity
 
 CASE = ROOT / "cases" / "focused_wall_2d.toml"
-G = 9.81
 RHO = 1000.0
 
 
@@ -203,7 +203,7 @@ def analyse(run_dir, out, quiet=False):
     # the local bottom -- the snapshot-to-snapshot crest speed is noisy when the highest particle
     # jumps, so the long-wave speed of the crest height bounds it.
     for r in rows:
-        c_lw = np.sqrt(G * max(0.0, r["z_crest"] - bottom_height(facts["bottoms"], r["x_crest"])))
+        c_lw = long_wave_celerity(max(0.0, r["z_crest"] - bottom_height(facts["bottoms"], r["x_crest"])))
         c = max(c_lw, r["c_crest"] or 0.0)
         r["ratio"] = r["u_crest"] / c if c > 0 else 0.0
 
@@ -338,7 +338,7 @@ def plots(rows, facts, probes, t_peak, out, run_dir):
         pos, vel = d["Points"], d["velocity"]
         sel = pos[:, 0] > xw - 12 * h
         sc = ax.scatter(pos[sel, 0], pos[sel, 1], c=np.hypot(vel[sel, 0], vel[sel, 1]), s=3,
-                        cmap="viridis", vmin=0, vmax=1.5 * np.sqrt(G * h))
+                        cmap="viridis", vmin=0, vmax=1.5 * long_wave_celerity(h))
         for x, z0, z1 in rows[i]["overturned"] + rows[i]["overturned_at_wall"]:
             ax.plot([x, x], [z0, z1], "r-", lw=1)
         ax.axvline(xw, color="k", lw=1)
@@ -637,7 +637,7 @@ def check_study(st, runs, done, out, i_pad, head):
               + (f"{f['peak']:.1f} N/m above the still-water force {f['still_theory']:.1f} N/m"
                  if f else "missing (no forces.csv)"))
         c0 = case["simulation"]["c0"]
-        u = JET_OVER_CELERITY * math.sqrt(G * (res["h"] + sum(res["heights"])))
+        u = JET_OVER_CELERITY * long_wave_celerity(res["h"] + sum(res["heights"]))
         bound = RHO * c0 * u
         check(p < bound, f"{tag}: peak pressure {p / rgh:.2f} rho g h below the water-hammer "
                          f"pressure rho c0 U = {bound / rgh:.1f} rho g h (U = {u:.2f} m/s)")

@@ -30,9 +30,9 @@ from pathlib import Path
 from houle_tools import ROOT
 from houle_tools.csv_reader import read_csv
 from houle_tools.runner import run_logged
+from houle_tools.wave_theory import G, goring, su_mirie
 
 CASE = ROOT / "cases" / "solitary_wall_2d.toml"
-G = 9.81
 DEPTH = 0.1
 WALL_X = 4.0
 RATIOS = [0.3, 0.1, 0.2, 0.4, 0.5]  # the propagation targets first
@@ -51,17 +51,6 @@ TARGETS = dict(loss=0.03, celerity=0.01, rms=0.05, runup=0.05)
 # < 4 % (was 5 %); run-up -3.70 %, allowed |.| < 5 % (was 8 %): each about 1.4 to 1.5 times the
 # measured figure.
 QUICK_TARGETS = dict(loss=0.08, celerity=0.02, rms=0.04, runup=0.05)
-
-
-def goring(A, h, g=G):
-    kappa = math.sqrt(3 * A / (4 * h ** 3))
-    c = math.sqrt(g * (h + A))
-    T = 2 * (3.80 + A / h) / (kappa * c)
-    return kappa, c, T
-
-
-def su_mirie(eps):
-    return 2 * eps + eps ** 2 / 2 + 0.75 * eps ** 3
 
 
 def wall_of(A):

@@ -35,9 +35,9 @@ from houle_tools import ROOT
 from houle_tools.csv_reader import read_csv
 from houle_tools.mpi import add_mpiexec_option, allow_root, mpirun
 from houle_tools.runner import run_logged
+from houle_tools.wave_theory import group_velocity, linear_k, stokes3_L
 
 BASE_CASE = ROOT / "cases" / "wave_flume_2d.toml"
-G = 9.81
 DEPTH = 0.305
 AMPLITUDE = 0.02
 FREQS = [1.25, 1.5, 1.75, 2.0]
@@ -76,25 +76,6 @@ PAPER = {
     1.75: (0.523, 0.509, 0.540, 0.027, -0.032, 0.038),
     2.00: (0.412, 0.390, 0.431, 0.056, -0.044, 0.049),
 }
-
-
-def linear_k(omega, h, g=G):
-    """Newton on x tanh x = omega^2 h / g."""
-    y = omega * omega * h / g
-    x = y / math.sqrt(math.tanh(y))
-    for _ in range(50):
-        f = x * math.tanh(x) - y
-        df = math.tanh(x) + x / math.cosh(x) ** 2
-        dx = f / df
-        x -= dx
-        if abs(dx) < 1e-15 * x:
-            break
-    return x / h
-
-
-def group_velocity(k, h, g=G):
-    c = math.sqrt(g * math.tanh(k * h) / k)
-    return 0.5 * c * (1.0 + 2.0 * k * h / math.sinh(2.0 * k * h))
 
 
 def layout(f, dx, mode):
@@ -390,25 +371,6 @@ def plots(results, out):
     fig.tight_layout()
     fig.savefig(out / "wavelength_vs_frequency.png", dpi=110)
     plt.close(fig)
-
-
-def stokes3_L(T, h, a, g=G):
-    """Third-order dispersion (scheme.md 5) by bisection on the branch below the linear k."""
-    omega = 2 * math.pi / T
-    k1 = linear_k(omega, h, g)
-
-    def F(k):
-        s = math.sinh(k * h)
-        return g * k * math.tanh(k * h) * (1 + (k * a) ** 2 * (1 + 1 / s ** 2 + 9 / (8 * s ** 4))) - omega ** 2
-
-    lo, hi = 0.5 * k1, k1
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if F(mid) > 0:
-            hi = mid
-        else:
-            lo = mid
-    return 2 * math.pi / (0.5 * (lo + hi))
 
 
 def main():

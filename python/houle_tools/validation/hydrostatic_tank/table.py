@@ -8,8 +8,9 @@ from pathlib import Path
 import numpy as np
 
 from houle_tools.csv_reader import read_csv
+from houle_tools.wave_theory import G
 
-G, H, RHO0 = 9.81, 0.3, 1000.0
+H, RHO0 = 0.3, 1000.0
 RUNS = ["default", "linear", "no_flux", "plain_jump", "no_ghost_hydrostatic", "half_dt", "closed_box"]
 
 
