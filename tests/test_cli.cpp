@@ -2,8 +2,10 @@
 // bad input exits with 2 and a message naming the file and key; a blow-up exits with 3, says
 // when, where and which particle, and leaves the outputs written before it intact.
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -160,6 +162,56 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.output.find("run"), std::string::npos);
   EXPECT_NE(h.output.find("check"), std::string::npos);
+}
+
+// `houle check --json` (docs/running.md): one JSON object on stdout with the figures of the text
+// report (the tools read it instead of the text), the same numbers as that text; a bad case exits
+// with 2, its message on stderr and nothing on stdout.
+TEST(Cli, CheckJsonHoldsTheFiguresOfTheText) {
+  const fs::path dir = temp_dir("check_json");
+  // stdout into `file`, stderr in the result's output.
+  const auto json_run = [](const std::string& args, const fs::path& file) {
+    return houle::test::shell("{ " + std::string(HOULE_BINARY) + " " + args + " > " +
+                              file.string() + "; }");
+  };
+  for (const char* name : {"dam_break_2d", "dam_break_3d"}) {
+    const std::string args =
+        "check " + (fs::path(HOULE_SOURCE_DIR) / "cases" / (std::string(name) + ".toml")).string() +
+        " --set simulation.dx=0.02";
+    const fs::path json_file = dir / (std::string(name) + ".json");
+    const Result r = json_run(args + " --json", json_file);
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read(json_file));
+    EXPECT_EQ(j["format"], 1);
+    EXPECT_EQ(j["valid"], true);
+    EXPECT_EQ(j["dimension"], name == std::string("dam_break_2d") ? 2 : 3);
+    EXPECT_EQ(j["dx"].get<double>(), 0.02);
+    EXPECT_EQ(j["support_radius"].get<double>(), 3 * j["eps"].get<double>());
+    const double dt = j["initial_dt"].get<double>();
+    ASSERT_GT(dt, 0.0);
+    EXPECT_EQ(j["steps"].get<long long>(),
+              static_cast<long long>(std::ceil(j["t_end"].get<double>() / dt)));
+    EXPECT_TRUE(j["warnings"].is_array());
+    for (const char* key : {"case", "fluid_particles", "ghost_particles", "c0", "water_depth",
+                            "neighbours_per_particle", "threads", "estimated_seconds"})
+      EXPECT_TRUE(j.contains(key)) << key;
+    const Result text = run(args);
+    ASSERT_EQ(text.code, 0) << text.output;
+    const auto has = [&](const std::string& s) {
+      EXPECT_NE(text.output.find(s), std::string::npos) << s << " in\n" << text.output;
+    };
+    has(fmt::format("fluid particles   {}\n", j["fluid_particles"].get<std::size_t>()));
+    has(fmt::format("ghost particles   {} ", j["ghost_particles"].get<std::size_t>()));
+    has(fmt::format("dx = {} m, eps = {:.6g} m", j["dx"].get<double>(), j["eps"].get<double>()));
+    has(fmt::format("initial dt = {:.3e} s, about {} steps", dt, j["steps"].get<long long>()));
+  }
+  const fs::path bad = dir / "bad.toml";
+  std::ofstream(bad) << "[simulation]\ndimension = 2\ndx = -0.01\nt_end = 1\n"
+                        "[[fluid]]\nmin = [0, 0]\nmax = [1, 1]\n";
+  const Result e = json_run("check " + bad.string() + " --json", dir / "bad.json");
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.output.find("bad.toml:3"), std::string::npos) << e.output;
+  EXPECT_EQ(read(dir / "bad.json"), "") << "nothing on stdout for a bad case";
 }
 
 } // namespace

@@ -17,14 +17,13 @@ particles), and SPH amplifies such round-off chaotically over long runs.
 import argparse
 import json
 import os
-import re
-import subprocess
 import sys
 
 import numpy as np
 
 from houle_tools.csv_reader import read_csv
 from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.runner import check_case, run_quiet
 from houle_tools.vtu_reader import pvtu_pieces, read_piece, read_vtu, snapshots
 
 
@@ -181,8 +180,7 @@ def slab_bounds(x0, n):
 
 
 def first_dt(houle, case, sets):
-    out = subprocess.run([houle, "check", case] + sets, check=True, capture_output=True, text=True).stdout
-    return float(re.search(r"initial dt = ([0-9.e+-]+) s", out).group(1))
+    return check_case(houle, case, sets)["initial_dt"]
 
 
 def main():
@@ -232,16 +230,13 @@ def main():
     def run(tag, prefix):
         out = os.path.join(args.out, tag)
         cmd = prefix + [args.houle, "run", args.case, "--threads", "1", "--out", out] + sets
-        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit(f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
+        run_quiet(cmd, env=env)
         return out
 
     serial = run("serial", [])
     ref = by_id(last_snapshot(serial))
     first = by_id(read_vtu(snapshots(serial)[0][1]))
-    dx = float(re.search(r"dx = ([0-9.e+-]+) m", subprocess.run(
-        [args.houle, "check", args.case] + sets, capture_output=True, text=True).stdout).group(1))
+    dx = check_case(args.houle, args.case, sets)["dx"]
     scale_u = max(float(np.max(np.linalg.norm(ref["velocity"], axis=1))), 1e-12)
     rho0 = float(np.median(ref["density"]))
     failed = False

@@ -21,7 +21,6 @@ code 5; --resume on 2 processes then ends where the serial run ends, to --tolera
 import argparse
 import json
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -32,6 +31,7 @@ import numpy as np
 
 from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
 from houle_tools.mpi_compare import by_id, compare, first_dt, last_snapshot
+from houle_tools.runner import check_case, run_quiet
 
 
 def rank_pids(mpirun_pid):
@@ -92,17 +92,13 @@ def main():
         """Runs on n processes (0: serial, without mpirun) into args.out/tag."""
         out = os.path.join(args.out, tag)
         cmd = command(n, out, t, extra)
-        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-        if r.returncode != expect:
-            sys.exit(f"{' '.join(cmd)}: exit code {r.returncode}, expected {expect}:\n"
-                     f"{r.stdout}\n{r.stderr}")
+        run_quiet(cmd, env=env, expect=expect)
         return out
 
     serial = run(0, "serial", t_end)
     ref = by_id(last_snapshot(serial))
     ref_run = json.load(open(os.path.join(serial, "run.json")))
-    dx = float(re.search(r"dx = ([0-9.e+-]+) m", subprocess.run(
-        [args.houle, "check", args.case] + sets, capture_output=True, text=True).stdout).group(1))
+    dx = check_case(args.houle, args.case, sets)["dx"]
     scale_u = max(float(np.max(np.linalg.norm(ref["velocity"], axis=1))), 1e-12)
     rho0 = float(np.median(ref["density"]))
     print(f"{args.case}: t_end = {t_end:.4g} s ({ref_run['steps']} steps), "

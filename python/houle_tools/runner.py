@@ -1,6 +1,12 @@
-"""Running houle for the tools. run_logged(): one run for the validation drivers, started from
-the project tree (houle_tools.ROOT), its command line on the first line of its log file and its
-output after it; a failure stops the driver with the end of the log and the command that failed."""
+"""Running houle for the tools, in one place:
+
+run_logged()  one run for the validation drivers, started from the project tree (houle_tools.ROOT),
+              its command line on the first line of its log file and its output after it; a
+              failure stops the driver with the end of the log and the command that failed;
+run_quiet()   a run whose output is kept only when it fails (the MPI comparisons, the benchmarks);
+check_case()  `houle check --json`: the case's dx, initial time step, particle counts, ... as a
+              dict (docs/running.md), instead of reading the text report."""
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -19,3 +25,34 @@ def run_logged(cmd, log, env=None):
     if r.returncode != 0:
         sys.stderr.write(Path(log).read_text()[-3000:])
         raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}")
+
+
+def run_quiet(cmd, env=None, expect=0):
+    """Runs `cmd` with its output captured; an exit code other than `expect` exits naming the
+    command, the code and the output. Returns the subprocess.CompletedProcess."""
+    r = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    if r.returncode != expect:
+        raise SystemExit(f"{' '.join(map(str, cmd))}: exit code {r.returncode}, expected {expect}:\n"
+                         f"{r.stdout}\n{r.stderr}")
+    return r
+
+
+class CaseRefused(ValueError):
+    """`houle check` refused a case: `message` is houle's last line of error (it names the file,
+    the line and the key), `code` its exit code."""
+
+    def __init__(self, cmd, code, message):
+        self.code, self.message = code, message
+        super().__init__(f"{' '.join(map(str, cmd))}: exit code {code}: {message}")
+
+
+def check_case(houle, case, args=()):
+    """The object `houle check CASE ARGS --json` prints (docs/running.md: dx, initial_dt,
+    fluid_particles, ...), ARGS e.g. ["--set", "simulation.dx=0.02"]. Raises CaseRefused when
+    houle refuses the case."""
+    cmd = [str(houle), "check", str(case), *args, "--json"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        lines = (r.stderr or r.stdout).strip().splitlines()
+        raise CaseRefused(cmd, r.returncode, lines[-1] if lines else f"houle check exited {r.returncode}")
+    return json.loads(r.stdout)

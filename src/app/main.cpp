@@ -10,6 +10,7 @@
 
 #include "app/analyze_solitary.hpp"
 #include "app/analyze_waves.hpp"
+#include "app/check.hpp"
 #include "app/interrupts.hpp"
 #include "app/progress.hpp"
 #include "app/render.hpp"
@@ -61,41 +62,6 @@ void print_warnings(const houle::CaseConfig& c) {
     fmt::print(stderr, "warning: {}\n", w);
 }
 
-/// Particle count and initial time step estimate, for `houle check`.
-template <int D> void describe_case(const houle::CaseConfig& c) {
-  auto solver = houle::make_solver<D>(c);
-  const auto& o = solver.options();
-  solver.compute_rates(0.0);
-  double max_a = 0.0, max_u = 0.0;
-  for (std::size_t i = 0; i < solver.particles().size(); ++i) {
-    max_a = std::max(max_a, houle::norm(solver.acceleration()[i]));
-    max_u = std::max(max_u, houle::norm(solver.particles().vel[i]));
-  }
-  const double dt =
-      std::min(houle::adaptive_time_step(o.limits, o.eps, o.c0, max_u, max_a), o.dt_max);
-  const double steps = std::ceil(c.simulation.t_end / dt);
-  const double pairs_per_step = static_cast<double>(solver.pair_interactions());
-  // A rough cost model, pair interactions per second and thread for a whole stage: 69 M measured
-  // per CPU second on the 2D dam break of bench/dambreak_2d_large.toml, about 41 M in the 3D
-  // pair loop benchmark (docs/performance.md); a little below, for ghosts and the update.
-  const double stages = c.simulation.integrator == "rk3" ? 3.0 : 2.0;
-  const double rate = D == 2 ? 6e7 : 3.5e7;
-  const double seconds = steps * stages * pairs_per_step / (rate * omp_get_max_threads());
-  fmt::print("case {}: {}D, valid\n", c.source, D);
-  fmt::print("  fluid particles   {}\n", solver.particles().size());
-  fmt::print("  ghost particles   {} (at t = 0)\n", solver.max_ghosts());
-  fmt::print("  dx = {} m, eps = {:.6g} m, support 3 eps = {:.6g} m\n", o.dx, o.eps, 3 * o.eps);
-  fmt::print("  c0 = {:.4g} m/s, water depth H = {:.4g} m\n", o.c0, houle::water_depth(c));
-  fmt::print("  neighbours per particle {:.1f}\n",
-             pairs_per_step /
-                 static_cast<double>(std::max<std::size_t>(1, solver.particles().size())));
-  fmt::print("  initial dt = {:.3e} s, about {:.0f} steps to t_end = {} s\n", dt, steps,
-             c.simulation.t_end);
-  fmt::print("  estimated run time {} on {} thread{}\n",
-             houle::app::ProgressReporter::format_seconds(seconds), omp_get_max_threads(),
-             omp_get_max_threads() == 1 ? "" : "s");
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -130,6 +96,9 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "Validate a case and estimate its cost");
   check->add_option("case", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
   check->add_option("--set", overrides, "Override a case key: section.key=value")->take_all();
+  bool check_json = false;
+  check->add_flag("--json", check_json,
+                  "Print one JSON object (docs/running.md) instead of the text, for scripts");
 
   const auto analyze_waves = houle::app::add_analyze_waves(app);
   const auto render = houle::app::add_render(app);
@@ -171,10 +140,11 @@ int main(int argc, char** argv) {
 
   try {
     if (check->parsed()) {
-      if (config.simulation.dimension == 2)
-        describe_case<2>(config);
+      const auto estimate = houle::app::estimate_case(config);
+      if (check_json)
+        fmt::print("{}\n", houle::app::check_json(estimate).dump(2));
       else
-        describe_case<3>(config);
+        fmt::print("{}", houle::app::check_text(estimate));
       return 0;
     }
     houle::RunOptions opt;

@@ -23,15 +23,13 @@ turns scaling.json into the efficiency model.
 import argparse
 import json
 import os
-import re
 import resource
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 from houle_tools import ROOT
 from houle_tools import mpi
+from houle_tools.runner import check_case, run_quiet
 
 STRONG_CASE = ROOT / "bench" / "dambreak_2d_large.toml"
 
@@ -52,11 +50,9 @@ def timed(cmd, env):
     """Runs cmd; returns (wall seconds, CPU seconds of it and its children)."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    r = subprocess.run(cmd, env=env, capture_output=True, text=True)
+    r = run_quiet(cmd, env=env)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if r.returncode != 0:
-        sys.exit(f"{' '.join(map(str, cmd))} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return wall, cpu, r.stdout
 
@@ -99,9 +95,7 @@ def run_houle(args, case, processes, threads, t_end, out):
 
 
 def first_dt(args, case):
-    out = subprocess.run([args.houle, "check", str(case)], check=True, capture_output=True,
-                         text=True).stdout
-    return float(re.search(r"initial dt = ([0-9.e+-]+) s", out).group(1))
+    return check_case(args.houle, case)["initial_dt"]
 
 
 def pingpong(args):

@@ -42,6 +42,7 @@ import numpy as np
 
 from houle_tools import ROOT
 from houle_tools.csv_reader import read_csv
+from houle_tools.runner import CaseRefused, check_case
 from houle_tools.vtu_reader import read_vtu, snapshots
 from houle_tools.wave_theory import G, long_wave_celerity
 
@@ -440,11 +441,10 @@ def study(a):
 
     # Every case first: a bad grid value stops the study before anything is written.
     for r in runs:
-        cmd = [a.houle, "check", str(st.case)] + [x for s_ in r["sets"] for x in ("--set", s_)]
-        c = subprocess.run(cmd, capture_output=True, text=True)
-        if c.returncode != 0:
-            msg = (c.stderr or c.stdout).strip().splitlines()
-            msg = msg[-1] if msg else f"houle check exited {c.returncode}"
+        try:
+            check_case(a.houle, st.case, [x for s_ in r["sets"] for x in ("--set", s_)])
+        except CaseRefused as e:
+            msg = e.message
             keys = [k for k in r["point"] if k.rsplit(".", 1)[-1] in msg] or list(r["point"])
             print(f"error: {st.path}:{st.lines[keys[0]]}: [grid] {keys[0]}: the run "
                   f"{r['tag']} ({', '.join(f'{k} = {toml_value(v)}' for k, v in r['point'].items())}) "

@@ -1,0 +1,41 @@
+#pragma once
+// `houle check CASE [--set ...] [--json]`: the case validated, its particle counts, resolution,
+// initial time step and a rough run-time estimate, as text or as one JSON object for the tools
+// (docs/running.md, "houle check --json").
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "io/case_file.hpp"
+
+namespace houle::app {
+
+/// What `houle check` reports of a valid case.
+struct CaseEstimate {
+  std::string source; ///< the case file
+  int dimension = 0;  ///< 2 or 3
+  std::size_t fluid_particles = 0;
+  std::size_t ghost_particles = 0; ///< at t = 0
+  double dx = 0.0;                 ///< particle spacing (m)
+  double eps = 0.0;                ///< smoothing length (m)
+  double c0 = 0.0;                 ///< numerical speed of sound (m/s)
+  double water_depth = 0.0;        ///< H (m)
+  double neighbours_per_particle = 0.0;
+  double initial_dt = 0.0; ///< s
+  double steps = 0.0;      ///< about t_end / initial_dt
+  double t_end = 0.0;      ///< s
+  int threads = 1;         ///< OpenMP threads of the estimate
+  double estimated_seconds = 0.0;
+  std::vector<std::string> warnings; ///< case_warnings()
+};
+
+/// Builds the case's solver at t = 0 and estimates its cost.
+CaseEstimate estimate_case(const CaseConfig& c);
+
+/// The text `houle check` prints.
+std::string check_text(const CaseEstimate& e);
+
+/// The object `houle check --json` prints (keys in docs/running.md).
+nlohmann::json check_json(const CaseEstimate& e);
+
+} // namespace houle::app
