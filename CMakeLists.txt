@@ -130,18 +130,45 @@ if(HOULE_BUILD_TESTS)
       --out ${CMAKE_BINARY_DIR}/validation/triangular-jet-quick)
   set_tests_properties(validation.triangular_jet_quick PROPERTIES TIMEOUT 600
     LABELS "theory;validation")
+  # The tests of the Python tools (python/tests, pytest; docs/testing.md): one ctest test per file,
+  # python.NAME for python/tests/test_NAME.py, each with its category. pytest is required, not
+  # optional: without it these tests fail ("No module named pytest"); `make deps` installs it.
+  execute_process(COMMAND /usr/bin/python3 -c "import pytest" RESULT_VARIABLE houle_no_pytest
+    OUTPUT_QUIET ERROR_QUIET)
+  if(houle_no_pytest)
+    message(WARNING "/usr/bin/python3 has no pytest: the python.* tests will fail. Install it with "
+      "`make deps` (Debian package python3-pytest).")
+  endif()
+  set(houle_pytest_files "")
+  function(houle_pytest name label)
+    add_test(NAME python.${name}
+      COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_${name}.py
+        --houle $<TARGET_FILE:houle>)
+    set_tests_properties(python.${name} PROPERTIES TIMEOUT 300 LABELS ${label})
+    set(houle_pytest_files ${houle_pytest_files} test_${name}.py PARENT_SCOPE)
+  endfunction()
+  # The CSV reader (houle_tools/csv_reader.py): every malformed file is an error naming the file
+  # and the line; series houle wrote (results/) read back to the same numbers.
+  houle_pytest(csv_reader interface)
   # Study files of `houle validate focused --study` (docs/validation/solitary.md): the reader's
-  # messages for bad input and the runner's checks (python/tests/test_study.py).
-  add_test(NAME validation.study_reader
-    COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_study.py
-      --houle $<TARGET_FILE:houle>)
-  set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120 LABELS interface)
-  # The CSV reader of the Python tools (python/houle_tools/csv_reader.py): every malformed file is
-  # an error naming the file and the line; series houle wrote (results/) read back to the same
-  # numbers.
-  add_test(NAME python.houle_csv
-    COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_csv_reader.py)
-  set_tests_properties(python.houle_csv PROPERTIES TIMEOUT 60 LABELS interface)
+  # messages for bad input and the runner's checks.
+  houle_pytest(study interface)
+  # The breaking rules of houle_tools.validation.focused (overturned columns, the impact type) on
+  # synthetic inputs whose answer is known.
+  houle_pytest(focused_breaking theory)
+  # The wave theory of the tools (houle_tools/wave_theory.py) against its relations, the C++
+  # figures in results/ and the seed's Figure 2.
+  houle_pytest(wave_theory theory)
+  # Running houle from the tools: `houle check --json` read back, a refused case, run_quiet.
+  houle_pytest(runner interface)
+  file(GLOB houle_pytest_found RELATIVE ${CMAKE_SOURCE_DIR}/python/tests CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/python/tests/test_*.py)
+  foreach(f IN LISTS houle_pytest_found)
+    if(NOT f IN_LIST houle_pytest_files)
+      message(FATAL_ERROR "python/tests/${f} is not registered: add a houle_pytest() line for it "
+        "in CMakeLists.txt with its category (docs/testing.md)")
+    endif()
+  endforeach()
   # A tiny end-to-end study: two coarse runs of cases/focused_wall_2d.toml at once, analysed and
   # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails or a check of
   # houle_tools.validation.focused's check_study() does not hold (one table row per grid point,
@@ -153,11 +180,6 @@ if(HOULE_BUILD_TESTS)
       --out ${CMAKE_BINARY_DIR}/validation/focused-study-tiny)
   set_tests_properties(validation.focused_study_tiny PROPERTIES TIMEOUT 600
     LABELS "interface;validation")
-  # The breaking rules of houle_tools.validation.focused (overturned columns, the impact type) on
-  # synthetic inputs whose answer is known (python/tests/test_focused_breaking.py).
-  add_test(NAME validation.focused_breaking
-    COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_focused_breaking.py)
-  set_tests_properties(validation.focused_breaking PROPERTIES TIMEOUT 60 LABELS theory)
   # Parallel runs against the serial run, particle by particle (docs/cluster.md).
   if(MPI_CXX_FOUND)
     function(houle_mpi_test case)

@@ -109,8 +109,7 @@ TEST_F(RenderCli, PlotScriptWritesOnePngPerSeries) {
   const std::string script = "PYTHONPATH=" + std::string(HOULE_SOURCE_DIR) +
                              "/python /usr/bin/python3 -m houle_tools.plot_series";
   const fs::path plots = dir_ / "plots";
-  const Result r =
-      shell(script + " " + out().string() + " --out " + plots.string());
+  const Result r = shell(script + " " + out().string() + " --out " + plots.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(is_png(plots / "probes.png"));
   EXPECT_TRUE(is_png(plots / "gauges.png"));
