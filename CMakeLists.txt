@@ -81,8 +81,17 @@ file(GLOB HOULE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(houle ${HOULE_APP_SOURCES})
 target_compile_options(houle PRIVATE ${HOULE_WARNINGS})
 target_link_libraries(houle PRIVATE houle_lib CLI11::CLI11)
-# `houle validate NAME` runs the module houle_tools.validation.NAME of this source tree's python/.
-target_compile_definitions(houle PRIVATE HOULE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# `houle validate NAME` runs the module houle_tools.validation.NAME of the Python tools, which it
+# finds (docs/running.md, "Python tools") through --tools, HOULE_TOOLS, PREFIX/share/houle/python
+# of an install, or the link `python` next to the executable: here, to the source tree's python/.
+# (An in-source build has the folder itself there.) The install keeps the layout the lookup and
+# the drivers expect: bin/houle, share/houle/python/houle_tools, share/houle/cases.
+if(NOT CMAKE_BINARY_DIR STREQUAL CMAKE_SOURCE_DIR)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/python ${CMAKE_BINARY_DIR}/python SYMBOLIC)
+endif()
+install(TARGETS houle RUNTIME DESTINATION bin)
+install(DIRECTORY python/houle_tools DESTINATION share/houle/python PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY cases DESTINATION share/houle)
 
 if(HOULE_BUILD_TESTS)
   enable_testing()

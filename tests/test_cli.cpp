@@ -214,4 +214,73 @@ TEST(Cli, CheckJsonHoldsTheFiguresOfTheText) {
   EXPECT_EQ(read(dir / "bad.json"), "") << "nothing on stdout for a bad case";
 }
 
+// `houle validate` finds the Python tools (docs/running.md, "Python tools"): --tools, then
+// HOULE_TOOLS, then PREFIX/share/houle/python of an install; a folder without the package, or
+// none found, is exit 2 with a message naming where it looked. A fake driver prints what it got.
+TEST(Cli, ValidateFindsItsToolsAndNamesWhereItLooked) {
+  const fs::path dir = temp_dir("validate_tools");
+  const fs::path tools = dir / "tools";
+  fs::create_directories(tools / "houle_tools" / "validation");
+  std::ofstream(tools / "houle_tools" / "__init__.py") << "";
+  std::ofstream(tools / "houle_tools" / "validation" / "__init__.py") << "";
+  std::ofstream(tools / "houle_tools" / "validation" / "echo_args.py")
+      << "import sys\nimport houle_tools\nprint('driver', houle_tools.__file__, sys.argv[1:])\n";
+  const std::string self = fs::canonical(HOULE_BINARY).string();
+  const std::string expected_args = "['--houle', '" + self + "', 'a', '--quick']";
+
+  const Result opt = run("validate --tools " + tools.string() + " echo-args a --quick");
+  ASSERT_EQ(opt.code, 0) << opt.output;
+  EXPECT_NE(opt.output.find("driver " + (tools / "houle_tools" / "__init__.py").string()),
+            std::string::npos)
+      << opt.output;
+  EXPECT_NE(opt.output.find(expected_args), std::string::npos) << opt.output;
+
+  const Result env = houle::test::shell("HOULE_TOOLS=" + tools.string() + " " + HOULE_BINARY +
+                                        " validate echo-args a --quick");
+  ASSERT_EQ(env.code, 0) << env.output;
+  EXPECT_NE(env.output.find(expected_args), std::string::npos) << env.output;
+
+  const Result unknown = run("validate --tools " + tools.string() + " no-such");
+  EXPECT_EQ(unknown.code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("no validation named 'no-such'"), std::string::npos)
+      << unknown.output;
+  EXPECT_NE(unknown.output.find("known: echo-args)"), std::string::npos) << unknown.output;
+
+  for (const std::string& bad : {std::string("--tools ") + (dir / "nowhere").string() + " ",
+                                 std::string("--tools ") + dir.string() + " "}) {
+    const Result r = run("validate " + bad + "echo-args");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("no houle_tools/validation/ there"), std::string::npos) << r.output;
+  }
+  const Result bad_env = houle::test::shell("HOULE_TOOLS=" + (dir / "nowhere").string() + " " +
+                                            HOULE_BINARY + " validate echo-args");
+  EXPECT_EQ(bad_env.code, 2) << bad_env.output;
+  EXPECT_NE(bad_env.output.find("HOULE_TOOLS = " + (dir / "nowhere").string()), std::string::npos)
+      << bad_env.output;
+
+  // An install: PREFIX/bin/houle finds PREFIX/share/houle/python with no option or variable.
+  const fs::path prefix = dir / "prefix";
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "share" / "houle");
+  fs::copy_file(HOULE_BINARY, prefix / "bin" / "houle");
+  fs::permissions(prefix / "bin" / "houle", fs::perms::owner_all);
+  fs::rename(tools, prefix / "share" / "houle" / "python");
+  const Result installed = houle::test::shell(
+      "env -u HOULE_TOOLS " + (prefix / "bin" / "houle").string() + " validate echo-args b");
+  ASSERT_EQ(installed.code, 0) << installed.output;
+  EXPECT_NE(installed.output.find("'--houle', '" + (prefix / "bin" / "houle").string() + "', 'b'"),
+            std::string::npos)
+      << installed.output;
+  // Nothing there: the error names the places looked in.
+  fs::remove_all(prefix / "share");
+  const Result none = houle::test::shell(
+      "env -u HOULE_TOOLS " + (prefix / "bin" / "houle").string() + " validate echo-args");
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("cannot find the Python tools"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find((prefix / "share" / "houle" / "python").string()), std::string::npos)
+      << none.output;
+  EXPECT_NE(none.output.find((prefix / "bin" / "python").string()), std::string::npos)
+      << none.output;
+}
+
 } // namespace
