@@ -1,6 +1,6 @@
 // The particle snapshots follow their schedule t = k * interval from k = 0: the first one is the
 // initial state at t = 0 (the lattice x = min + (k + 1/2) dx of scheme.md 5, at rest), and a
-// continued run neither repeats nor skips one. scripts/mpi_compare.py places the slab bounds of
+// continued run neither repeats nor skips one. houle_tools.mpi_compare places the slab bounds of
 // a parallel run from that first snapshot, as the program places them from the initial state.
 #include <cmath>
 #include <filesystem>

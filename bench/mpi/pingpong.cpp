@@ -2,7 +2,7 @@
 // efficiency model of docs/performance.md: for each message size, the best and the median
 // round-trip time over repetitions, one JSON object per size on process 0's standard output.
 //   mpirun -np 2 build/houle_mpi_pingpong [repetitions]
-// Run by bench/mpi_scaling.py (`make bench-mpi`).
+// Run by houle_tools.bench.mpi_scaling (`make bench-mpi`).
 #include <mpi.h>
 
 #include <algorithm>

@@ -58,7 +58,7 @@ template <int D> void append_particles(ParticleSet<D>& dst, const ParticleSet<D>
 }
 
 /// What one process sent since the start of the run, and how long it spent in the exchanges
-/// (bench/mpi_scaling.py reads the totals from run.json; docs/performance.md uses them).
+/// (houle_tools.bench.mpi_scaling reads the totals from run.json; docs/performance.md uses them).
 struct Traffic {
   std::uint64_t halo_exchanges = 0, halo_particles = 0, halo_bytes = 0;
   std::uint64_t migrations = 0, migrated_particles = 0, migration_bytes = 0;

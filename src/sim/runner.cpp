@@ -595,7 +595,8 @@ private:
     j["processes"] = parallel::Communicator::world().size();
     j["cpu_time"] = cpu_seconds_; // of the run loop, every thread of every process
     if (j["processes"] > 1) {
-      // parallel: what the processes sent in all (bench/mpi_scaling.py, docs/performance.md)
+      // parallel: what the processes sent in all (houle_tools.bench.mpi_scaling,
+      // docs/performance.md)
       const parallel::Traffic& t = traffic_.total;
       j["communication"] = {{"halo_exchanges", t.halo_exchanges},
                             {"halo_particles", t.halo_particles},
