@@ -168,8 +168,11 @@ if(HOULE_BUILD_TESTS)
   # The wave theory of the tools (houle_tools/wave_theory.py) against its relations, the C++
   # figures in results/ and the seed's Figure 2.
   houle_pytest(wave_theory theory)
-  # Running houle from the tools: `houle check --json` read back, a refused case, run_quiet.
+  # Running houle from the tools: `houle check --json` read back, a refused case, run_quiet and
+  # run_logged.
   houle_pytest(runner interface)
+  # The snapshot reader (houle_tools/vtu_reader.py) on a short run houle wrote.
+  houle_pytest(vtu_reader interface)
   file(GLOB houle_pytest_found RELATIVE ${CMAKE_SOURCE_DIR}/python/tests CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/python/tests/test_*.py)
   foreach(f IN LISTS houle_pytest_found)

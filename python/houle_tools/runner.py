@@ -14,17 +14,20 @@ from pathlib import Path
 from houle_tools import ROOT
 
 
-def run_logged(cmd, log, env=None):
-    """Runs `cmd` (a list of strings) in the project tree, stdout and stderr into the file `log`
-    after a line "$ cmd"; `env` replaces the environment (None: this process's). A non-zero exit
-    code writes the last 3000 characters of the log to stderr and exits naming the command."""
+def run_logged(cmd, log, env=None, cwd=ROOT, stop=True):
+    """Runs `cmd` (a list of strings) in `cwd` (default the project tree; None: this process's
+    folder), stdout and stderr into the file `log` after a line "$ cmd"; `env` replaces the
+    environment (None: this process's). With `stop`, a non-zero exit code writes the last 3000
+    characters of the log to stderr and exits naming the command; without, it is returned."""
+    cmd = [str(c) for c in cmd]
     with open(log, "w") as fh:
         fh.write("$ " + " ".join(cmd) + "\n")
         fh.flush()
-        r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=ROOT, env=env)
-    if r.returncode != 0:
+        r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, cwd=cwd, env=env)
+    if r.returncode != 0 and stop:
         sys.stderr.write(Path(log).read_text()[-3000:])
         raise SystemExit(f"failed ({r.returncode}): {' '.join(cmd)}")
+    return r.returncode
 
 
 def run_quiet(cmd, env=None, expect=0):

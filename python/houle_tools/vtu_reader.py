@@ -37,9 +37,10 @@ def read_piece(path):
 
 def pvtu_pieces(path):
     """The piece files a .pvtu names, as paths (relative to the .pvtu's folder)."""
-    text = open(path).read()
-    if 'type="PUnstructuredGrid"' not in text:
+    data = open(path, "rb").read()  # bytes: a .vtu given by mistake holds binary data
+    if b'type="PUnstructuredGrid"' not in data:
         raise ValueError(f"{path}: not a .pvtu")
+    text = data.decode()
     folder = os.path.dirname(str(path))
     return [os.path.join(folder, _attributes(m.group(1))["Source"])
             for m in re.finditer(r"<Piece ([^>]*)/?>", text)]

@@ -1,6 +1,7 @@
 """Tests of houle_tools/runner.py: check_case() reads `houle check --json` (the figures the MPI
 comparisons and benchmarks need, the text report's), a refused case is a CaseRefused naming the
-key; run_quiet() stops on an unexpected exit code with the command and its output.
+key; run_quiet() and run_logged() stop on an unexpected exit code with the command and its
+output (run_logged: the log starts with the command line).
 
     /usr/bin/python3 -m pytest python/tests/test_runner.py [--houle build/houle]
 """
@@ -10,7 +11,7 @@ import subprocess
 import pytest
 
 from houle_tools import ROOT
-from houle_tools.runner import CaseRefused, check_case, run_quiet
+from houle_tools.runner import CaseRefused, check_case, run_logged, run_quiet
 
 CASE = ROOT / "cases" / "dam_break_2d.toml"
 
@@ -39,3 +40,12 @@ def test_run_quiet():
     assert run_quiet(["false"], expect=1).returncode == 1
     with pytest.raises(SystemExit, match="exit code 1, expected 0"):
         run_quiet(["sh", "-c", "echo said; exit 1"])
+
+
+def test_run_logged(tmp_path):
+    log = tmp_path / "a.log"
+    assert run_logged(["sh", "-c", "echo out; echo err >&2"], log) == 0
+    assert log.read_text() == "$ sh -c echo out; echo err >&2\nout\nerr\n"
+    assert run_logged(["sh", "-c", "exit 3"], log, stop=False) == 3
+    with pytest.raises(SystemExit, match="failed \\(3\\)"):
+        run_logged(["sh", "-c", "echo why; exit 3"], log)

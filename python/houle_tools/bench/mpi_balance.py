@@ -13,10 +13,9 @@ particles per process at the end, and the time in the exchanges (that one depend
 import argparse
 import json
 import os
-import subprocess
-import sys
 
 from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.runner import run_logged
 
 
 def main():
@@ -36,12 +35,8 @@ def main():
             out = os.path.join(args.out, f"{label}-np{n}")
             cmd = mpirun(args.mpiexec, n) + [args.houle, "run", args.case, "--threads", "1",
                                              "--out", out] + sets + extra
-            log = out + ".log"
             os.makedirs(args.out, exist_ok=True)
-            with open(log, "w") as f:
-                r = subprocess.run(cmd, env=mpi_env(1), stdout=f, stderr=subprocess.STDOUT)
-            if r.returncode != 0:
-                sys.exit(f"{' '.join(cmd)} failed ({r.returncode}), see {log}")
+            run_logged(cmd, out + ".log", env=mpi_env(1), cwd=None)
             j = json.load(open(os.path.join(out, "run.json")))
             d, c = j["decomposition"], j["communication"]
             rows.append((n, label, j["steps"], d["checks"], d["rebalances"], d["max_imbalance"],

@@ -42,7 +42,7 @@ import numpy as np
 
 from houle_tools import ROOT
 from houle_tools.csv_reader import read_csv
-from houle_tools.runner import CaseRefused, check_case
+from houle_tools.runner import CaseRefused, check_case, run_logged
 from houle_tools.vtu_reader import read_vtu, snapshots
 from houle_tools.wave_theory import G, long_wave_celerity
 
@@ -463,9 +463,8 @@ def study(a):
         if not a.analyze_only:
             run_dir.mkdir(parents=True, exist_ok=True)
             write_atomic(run_dir / "command.txt", " ".join(cmd) + "\n")
-            with open(run_dir / "run.log", "w") as fh:
-                rc = subprocess.run(cmd, cwd=ROOT, stdout=fh, stderr=subprocess.STDOUT,
-                                    env=dict(os.environ, OMP_NUM_THREADS=str(st.threads))).returncode
+            rc = run_logged(cmd, run_dir / "run.log", stop=False,
+                            env=dict(os.environ, OMP_NUM_THREADS=str(st.threads)))
             if rc != 0:
                 return dict(r, error=f"houle run exited {rc} (see {run_dir / 'run.log'})")
         elif not (run_dir / "probes.csv").exists():
