@@ -81,8 +81,17 @@ file(GLOB HOULE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(houle ${HOULE_APP_SOURCES})
 target_compile_options(houle PRIVATE ${HOULE_WARNINGS})
 target_link_libraries(houle PRIVATE houle_lib CLI11::CLI11)
-# `houle validate NAME` runs validation/NAME.py of this source tree.
-target_compile_definitions(houle PRIVATE HOULE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# `houle validate NAME` runs the module houle_tools.validation.NAME of the Python tools, which it
+# finds (docs/running.md, "Python tools") through --tools, HOULE_TOOLS, PREFIX/share/houle/python
+# of an install, or the link `python` next to the executable: here, to the source tree's python/.
+# (An in-source build has the folder itself there.) The install keeps the layout the lookup and
+# the drivers expect: bin/houle, share/houle/python/houle_tools, share/houle/cases.
+if(NOT CMAKE_BINARY_DIR STREQUAL CMAKE_SOURCE_DIR)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/python ${CMAKE_BINARY_DIR}/python SYMBOLIC)
+endif()
+install(TARGETS houle RUNTIME DESTINATION bin)
+install(DIRECTORY python/houle_tools DESTINATION share/houle/python PATTERN __pycache__ EXCLUDE)
+install(DIRECTORY cases DESTINATION share/houle)
 
 if(HOULE_BUILD_TESTS)
   enable_testing()
@@ -99,6 +108,8 @@ if(HOULE_BUILD_TESTS)
   # The category of each discovered test (theory, conservation, regression, interface), read by
   # ctest after the discovered tests; `make test` prints the count per category.
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_SOURCE_DIR}/tests/categories.cmake)
+  # The Python tools (python/houle_tools, docs/running.md) run as modules of their package.
+  set(HOULE_PY ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_SOURCE_DIR}/python /usr/bin/python3 -m)
   # Quick validations (docs/validation/): each driver exits non-zero when a target is missed.
   # They run through `houle validate NAME`, the documented command.
   add_test(NAME validation.wave_flume_quick
@@ -117,7 +128,7 @@ if(HOULE_BUILD_TESTS)
   # Quick solitary-wave validation (docs/validation/solitary.md): one run of
   # cases/solitary_wall_2d.toml on one thread; exits non-zero when a target is missed.
   add_test(NAME validate_solitary_quick
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/solitary.py --quick --threads 1
+    COMMAND ${HOULE_PY} houle_tools.validation.solitary --quick --threads 1
       --houle $<TARGET_FILE:houle> --out ${CMAKE_BINARY_DIR}/validation/solitary-quick)
   set_tests_properties(validate_solitary_quick PROPERTIES TIMEOUT 1800 LABELS "theory;validation")
   # Quick triangular-jet validation (docs/validation/triangular-jet.md): one angle, coarse; it
@@ -128,33 +139,59 @@ if(HOULE_BUILD_TESTS)
       --out ${CMAKE_BINARY_DIR}/validation/triangular-jet-quick)
   set_tests_properties(validation.triangular_jet_quick PROPERTIES TIMEOUT 600
     LABELS "theory;validation")
+  # The tests of the Python tools (python/tests, pytest; docs/testing.md): one ctest test per file,
+  # python.NAME for python/tests/test_NAME.py, each with its category. pytest is required, not
+  # optional: without it these tests fail ("No module named pytest"); `make deps` installs it.
+  execute_process(COMMAND /usr/bin/python3 -c "import pytest" RESULT_VARIABLE houle_no_pytest
+    OUTPUT_QUIET ERROR_QUIET)
+  if(houle_no_pytest)
+    message(WARNING "/usr/bin/python3 has no pytest: the python.* tests will fail. Install it with "
+      "`make deps` (Debian package python3-pytest).")
+  endif()
+  set(houle_pytest_files "")
+  function(houle_pytest name label)
+    add_test(NAME python.${name}
+      COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_${name}.py
+        --houle $<TARGET_FILE:houle>)
+    set_tests_properties(python.${name} PROPERTIES TIMEOUT 300 LABELS ${label})
+    set(houle_pytest_files ${houle_pytest_files} test_${name}.py PARENT_SCOPE)
+  endfunction()
+  # The CSV reader (houle_tools/csv_reader.py): every malformed file is an error naming the file
+  # and the line; series houle wrote (results/) read back to the same numbers.
+  houle_pytest(csv_reader interface)
   # Study files of `houle validate focused --study` (docs/validation/solitary.md): the reader's
-  # messages for bad input and the runner's checks (scripts/test_houle_study.py).
-  add_test(NAME validation.study_reader
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_houle_study.py
-      --houle $<TARGET_FILE:houle>)
-  set_tests_properties(validation.study_reader PROPERTIES TIMEOUT 120 LABELS interface)
-  # The CSV reader of the Python tools (scripts/houle_csv.py): every malformed file is an error
-  # naming the file and the line; series houle wrote (results/) read back to the same numbers.
-  add_test(NAME python.houle_csv
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_houle_csv.py)
-  set_tests_properties(python.houle_csv PROPERTIES TIMEOUT 60 LABELS interface)
+  # messages for bad input and the runner's checks.
+  houle_pytest(study interface)
+  # The breaking rules of houle_tools.validation.focused (overturned columns, the impact type) on
+  # synthetic inputs whose answer is known.
+  houle_pytest(focused_breaking theory)
+  # The wave theory of the tools (houle_tools/wave_theory.py) against its relations, the C++
+  # figures in results/ and the seed's Figure 2.
+  houle_pytest(wave_theory theory)
+  # Running houle from the tools: `houle check --json` read back, a refused case, run_quiet and
+  # run_logged.
+  houle_pytest(runner interface)
+  # The snapshot reader (houle_tools/vtu_reader.py) on a short run houle wrote.
+  houle_pytest(vtu_reader interface)
+  file(GLOB houle_pytest_found RELATIVE ${CMAKE_SOURCE_DIR}/python/tests CONFIGURE_DEPENDS
+    ${CMAKE_SOURCE_DIR}/python/tests/test_*.py)
+  foreach(f IN LISTS houle_pytest_found)
+    if(NOT f IN_LIST houle_pytest_files)
+      message(FATAL_ERROR "python/tests/${f} is not registered: add a houle_pytest() line for it "
+        "in CMakeLists.txt with its category (docs/testing.md)")
+    endif()
+  endforeach()
   # A tiny end-to-end study: two coarse runs of cases/focused_wall_2d.toml at once, analysed and
   # tabulated (study.md, study.csv, the plot); fails if a run or its analysis fails or a check of
-  # validation/focused.py's check_study() does not hold (one table row per grid point, study.csv
-  # = study.md, the focus distance and time given to the paddle, the impact found, the peak
-  # pressure below the water-hammer bound).
+  # houle_tools.validation.focused's check_study() does not hold (one table row per grid point,
+  # study.csv = study.md, the focus distance and time given to the paddle, the impact found, the
+  # peak pressure below the water-hammer bound).
   add_test(NAME validation.focused_study_tiny
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/validation/focused.py
+    COMMAND ${HOULE_PY} houle_tools.validation.focused
       --study ${CMAKE_SOURCE_DIR}/tests/studies/focused_tiny.toml --houle $<TARGET_FILE:houle>
       --out ${CMAKE_BINARY_DIR}/validation/focused-study-tiny)
   set_tests_properties(validation.focused_study_tiny PROPERTIES TIMEOUT 600
     LABELS "interface;validation")
-  # The breaking rules of validation/focused.py (overturned columns, the impact type) on synthetic
-  # inputs whose answer is known (scripts/test_focused_breaking.py).
-  add_test(NAME validation.focused_breaking
-    COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/test_focused_breaking.py)
-  set_tests_properties(validation.focused_breaking PROPERTIES TIMEOUT 60 LABELS theory)
   # Parallel runs against the serial run, particle by particle (docs/cluster.md).
   if(MPI_CXX_FOUND)
     function(houle_mpi_test case)
@@ -163,7 +200,7 @@ if(HOULE_BUILD_TESTS)
     endfunction()
     function(houle_mpi_test_named name case)
       add_test(NAME mpi.${name}
-        COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/mpi_compare.py
+        COMMAND ${HOULE_PY} houle_tools.mpi_compare
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-compare/${name} --processes 1 2 3 ${ARGN})
@@ -200,7 +237,7 @@ if(HOULE_BUILD_TESTS)
     function(houle_mpi_restart_test scenario case)
       get_filename_component(name ${case} NAME)
       add_test(NAME mpi.${scenario}.${name}
-        COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/mpi_restart.py
+        COMMAND ${HOULE_PY} houle_tools.mpi_restart
           --houle $<TARGET_FILE:houle> --mpiexec ${MPIEXEC_EXECUTABLE}
           --case ${CMAKE_SOURCE_DIR}/${case}.toml
           --out ${CMAKE_BINARY_DIR}/mpi-${scenario}/${name} --scenario ${scenario} ${ARGN})
@@ -249,7 +286,8 @@ if(HOULE_BUILD_BENCH)
   add_executable(houle_bench ${HOULE_BENCH_SOURCES})
   target_compile_options(houle_bench PRIVATE ${HOULE_WARNINGS})
   target_link_libraries(houle_bench PRIVATE houle_lib benchmark::benchmark)
-  # MPI latency and bandwidth for the efficiency model (bench/mpi_scaling.py, make bench-mpi).
+  # MPI latency and bandwidth for the efficiency model (houle_tools.bench.mpi_scaling, make
+  # bench-mpi).
   if(MPI_CXX_FOUND)
     add_executable(houle_mpi_pingpong bench/mpi/pingpong.cpp)
     target_compile_options(houle_mpi_pingpong PRIVATE ${HOULE_WARNINGS})

@@ -2,8 +2,10 @@
 // bad input exits with 2 and a message naming the file and key; a blow-up exits with 3, says
 // when, where and which particle, and leaves the outputs written before it intact.
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -160,6 +162,125 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.output.find("run"), std::string::npos);
   EXPECT_NE(h.output.find("check"), std::string::npos);
+}
+
+// `houle check --json` (docs/running.md): one JSON object on stdout with the figures of the text
+// report (the tools read it instead of the text), the same numbers as that text; a bad case exits
+// with 2, its message on stderr and nothing on stdout.
+TEST(Cli, CheckJsonHoldsTheFiguresOfTheText) {
+  const fs::path dir = temp_dir("check_json");
+  // stdout into `file`, stderr in the result's output.
+  const auto json_run = [](const std::string& args, const fs::path& file) {
+    return houle::test::shell("{ " + std::string(HOULE_BINARY) + " " + args + " > " +
+                              file.string() + "; }");
+  };
+  for (const char* name : {"dam_break_2d", "dam_break_3d"}) {
+    const std::string args =
+        "check " + (fs::path(HOULE_SOURCE_DIR) / "cases" / (std::string(name) + ".toml")).string() +
+        " --set simulation.dx=0.02";
+    const fs::path json_file = dir / (std::string(name) + ".json");
+    const Result r = json_run(args + " --json", json_file);
+    ASSERT_EQ(r.code, 0) << r.output;
+    const auto j = nlohmann::json::parse(read(json_file));
+    EXPECT_EQ(j["format"], 1);
+    EXPECT_EQ(j["valid"], true);
+    EXPECT_EQ(j["dimension"], name == std::string("dam_break_2d") ? 2 : 3);
+    EXPECT_EQ(j["dx"].get<double>(), 0.02);
+    EXPECT_EQ(j["support_radius"].get<double>(), 3 * j["eps"].get<double>());
+    const double dt = j["initial_dt"].get<double>();
+    ASSERT_GT(dt, 0.0);
+    EXPECT_EQ(j["steps"].get<long long>(),
+              static_cast<long long>(std::ceil(j["t_end"].get<double>() / dt)));
+    EXPECT_TRUE(j["warnings"].is_array());
+    for (const char* key : {"case", "fluid_particles", "ghost_particles", "c0", "water_depth",
+                            "neighbours_per_particle", "threads", "estimated_seconds"})
+      EXPECT_TRUE(j.contains(key)) << key;
+    const Result text = run(args);
+    ASSERT_EQ(text.code, 0) << text.output;
+    const auto has = [&](const std::string& s) {
+      EXPECT_NE(text.output.find(s), std::string::npos) << s << " in\n" << text.output;
+    };
+    has(fmt::format("fluid particles   {}\n", j["fluid_particles"].get<std::size_t>()));
+    has(fmt::format("ghost particles   {} ", j["ghost_particles"].get<std::size_t>()));
+    has(fmt::format("dx = {} m, eps = {:.6g} m", j["dx"].get<double>(), j["eps"].get<double>()));
+    has(fmt::format("initial dt = {:.3e} s, about {} steps", dt, j["steps"].get<long long>()));
+  }
+  const fs::path bad = dir / "bad.toml";
+  std::ofstream(bad) << "[simulation]\ndimension = 2\ndx = -0.01\nt_end = 1\n"
+                        "[[fluid]]\nmin = [0, 0]\nmax = [1, 1]\n";
+  const Result e = json_run("check " + bad.string() + " --json", dir / "bad.json");
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.output.find("bad.toml:3"), std::string::npos) << e.output;
+  EXPECT_EQ(read(dir / "bad.json"), "") << "nothing on stdout for a bad case";
+}
+
+// `houle validate` finds the Python tools (docs/running.md, "Python tools"): --tools, then
+// HOULE_TOOLS, then PREFIX/share/houle/python of an install; a folder without the package, or
+// none found, is exit 2 with a message naming where it looked. A fake driver prints what it got.
+TEST(Cli, ValidateFindsItsToolsAndNamesWhereItLooked) {
+  const fs::path dir = temp_dir("validate_tools");
+  const fs::path tools = dir / "tools";
+  fs::create_directories(tools / "houle_tools" / "validation");
+  std::ofstream(tools / "houle_tools" / "__init__.py") << "";
+  std::ofstream(tools / "houle_tools" / "validation" / "__init__.py") << "";
+  std::ofstream(tools / "houle_tools" / "validation" / "echo_args.py")
+      << "import sys\nimport houle_tools\nprint('driver', houle_tools.__file__, sys.argv[1:])\n";
+  const std::string self = fs::canonical(HOULE_BINARY).string();
+  const std::string expected_args = "['--houle', '" + self + "', 'a', '--quick']";
+
+  const Result opt = run("validate --tools " + tools.string() + " echo-args a --quick");
+  ASSERT_EQ(opt.code, 0) << opt.output;
+  EXPECT_NE(opt.output.find("driver " + (tools / "houle_tools" / "__init__.py").string()),
+            std::string::npos)
+      << opt.output;
+  EXPECT_NE(opt.output.find(expected_args), std::string::npos) << opt.output;
+
+  const Result env = houle::test::shell("HOULE_TOOLS=" + tools.string() + " " + HOULE_BINARY +
+                                        " validate echo-args a --quick");
+  ASSERT_EQ(env.code, 0) << env.output;
+  EXPECT_NE(env.output.find(expected_args), std::string::npos) << env.output;
+
+  const Result unknown = run("validate --tools " + tools.string() + " no-such");
+  EXPECT_EQ(unknown.code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("no validation named 'no-such'"), std::string::npos)
+      << unknown.output;
+  EXPECT_NE(unknown.output.find("known: echo-args)"), std::string::npos) << unknown.output;
+
+  for (const std::string& bad : {std::string("--tools ") + (dir / "nowhere").string() + " ",
+                                 std::string("--tools ") + dir.string() + " "}) {
+    const Result r = run("validate " + bad + "echo-args");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("no houle_tools/validation/ there"), std::string::npos) << r.output;
+  }
+  const Result bad_env = houle::test::shell("HOULE_TOOLS=" + (dir / "nowhere").string() + " " +
+                                            HOULE_BINARY + " validate echo-args");
+  EXPECT_EQ(bad_env.code, 2) << bad_env.output;
+  EXPECT_NE(bad_env.output.find("HOULE_TOOLS = " + (dir / "nowhere").string()), std::string::npos)
+      << bad_env.output;
+
+  // An install: PREFIX/bin/houle finds PREFIX/share/houle/python with no option or variable.
+  const fs::path prefix = dir / "prefix";
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "share" / "houle");
+  fs::copy_file(HOULE_BINARY, prefix / "bin" / "houle");
+  fs::permissions(prefix / "bin" / "houle", fs::perms::owner_all);
+  fs::rename(tools, prefix / "share" / "houle" / "python");
+  const Result installed = houle::test::shell(
+      "env -u HOULE_TOOLS " + (prefix / "bin" / "houle").string() + " validate echo-args b");
+  ASSERT_EQ(installed.code, 0) << installed.output;
+  EXPECT_NE(installed.output.find("'--houle', '" + (prefix / "bin" / "houle").string() + "', 'b'"),
+            std::string::npos)
+      << installed.output;
+  // Nothing there: the error names the places looked in.
+  fs::remove_all(prefix / "share");
+  const Result none = houle::test::shell(
+      "env -u HOULE_TOOLS " + (prefix / "bin" / "houle").string() + " validate echo-args");
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("cannot find the Python tools"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find((prefix / "share" / "houle" / "python").string()), std::string::npos)
+      << none.output;
+  EXPECT_NE(none.output.find((prefix / "bin" / "python").string()), std::string::npos)
+      << none.output;
 }
 
 } // namespace

@@ -7,17 +7,15 @@ the largest, mean and last imbalance of the measured cost (pair interactions of 
 per particle; a count, so the figures are the same on a busy machine and an idle one), the
 particles per process at the end, and the time in the exchanges (that one depends on the load).
 
-  /usr/bin/python3 bench/mpi_balance.py --houle build/houle --case cases/dam_break_2d.toml \\
+  PYTHONPATH=python /usr/bin/python3 -m houle_tools.bench.mpi_balance --houle build/houle --case cases/dam_break_2d.toml \\
       --processes 2 3 --out results/mpi-scaling/balance
 """
 import argparse
 import json
 import os
-import subprocess
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
-from mpi_launch import add_mpiexec_option, mpi_env, mpirun  # noqa: E402
+from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.runner import run_logged
 
 
 def main():
@@ -37,12 +35,8 @@ def main():
             out = os.path.join(args.out, f"{label}-np{n}")
             cmd = mpirun(args.mpiexec, n) + [args.houle, "run", args.case, "--threads", "1",
                                              "--out", out] + sets + extra
-            log = out + ".log"
             os.makedirs(args.out, exist_ok=True)
-            with open(log, "w") as f:
-                r = subprocess.run(cmd, env=mpi_env(1), stdout=f, stderr=subprocess.STDOUT)
-            if r.returncode != 0:
-                sys.exit(f"{' '.join(cmd)} failed ({r.returncode}), see {log}")
+            run_logged(cmd, out + ".log", env=mpi_env(1), cwd=None)
             j = json.load(open(os.path.join(out, "run.json")))
             d, c = j["decomposition"], j["communication"]
             rows.append((n, label, j["steps"], d["checks"], d["rebalances"], d["max_imbalance"],
@@ -58,7 +52,7 @@ def main():
         table.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} | {r[5]:.3f} | {r[6]:.3f} | "
                      f"{r[7]:.3f} | {' / '.join(str(x) for x in r[8])} | {r[9]} | {r[10]:.1f} | "
                      f"{r[11]:.1f} |")
-    text = (f"Load balance of `{args.case}` {' '.join(args.sets)} (bench/mpi_balance.py; the "
+    text = (f"Load balance of `{args.case}` {' '.join(args.sets)} (houle_tools.bench.mpi_balance; the "
             "imbalance is max/mean of the measured cost at the checks, 'mean' weighted by the "
             "work: sum of the largest over sum of the mean costs).\n\n" + "\n".join(table) + "\n")
     tmp = os.path.join(args.out, "balance.md.tmp")

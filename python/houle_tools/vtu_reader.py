@@ -2,7 +2,7 @@
 (src/io/vtu_writer.cpp: VTK XML UnstructuredGrid, raw appended data, UInt64 block headers), or
 a .pvtu of a run on several processes (src/io/pvtu_writer.cpp), whose .vtu pieces, one per
 process, are read and joined in the order the .pvtu names them. Shared by the validation
-drivers, scripts/mpi_compare.py and bench/; run them with /usr/bin/python3 (numpy)."""
+drivers, houle_tools.mpi_compare and the benchmarks; run them with /usr/bin/python3 (numpy)."""
 import os
 import re
 
@@ -37,9 +37,10 @@ def read_piece(path):
 
 def pvtu_pieces(path):
     """The piece files a .pvtu names, as paths (relative to the .pvtu's folder)."""
-    text = open(path).read()
-    if 'type="PUnstructuredGrid"' not in text:
+    data = open(path, "rb").read()  # bytes: a .vtu given by mistake holds binary data
+    if b'type="PUnstructuredGrid"' not in data:
         raise ValueError(f"{path}: not a .pvtu")
+    text = data.decode()
     folder = os.path.dirname(str(path))
     return [os.path.join(folder, _attributes(m.group(1))["Source"])
             for m in re.finditer(r"<Piece ([^>]*)/?>", text)]

@@ -4,28 +4,27 @@ particle (by id): positions, velocities, densities of the last snapshot, and the
 diagnostics and wall-force series. On N > 1 processes it also checks the snapshot pieces: every
 snapshot is a .pvtu naming N .vtu pieces that together hold each particle of the serial run
 exactly once, each piece the particles of its process's slab. Exits 1 when a difference passes its
-tolerance or a check fails (docs/cluster.md). scripts/mpi_restart.py uses its comparison for restarts and interrupts.
+tolerance or a check fails (docs/cluster.md). houle_tools.mpi_restart uses its comparison for restarts and interrupts.
 
 The runs are short (--steps time steps' worth of simulated time, estimated from the case's first
 time step) so that the comparison is at round-off: the processes sum each particle's neighbours
 in another order than the serial run (the neighbour view is cell-sorted over a different set of
 particles), and SPH amplifies such round-off chaotically over long runs.
 
-  /usr/bin/python3 scripts/mpi_compare.py --houle build/houle --case cases/dam_break_2d.toml \
+  PYTHONPATH=python /usr/bin/python3 -m houle_tools.mpi_compare --houle build/houle --case cases/dam_break_2d.toml \
       --out /tmp/cmp --processes 1 2 3
 """
 import argparse
 import json
 import os
-import re
-import subprocess
 import sys
 
 import numpy as np
 
-from houle_csv import read_csv  # scripts/ is on sys.path
-from houle_vtu import pvtu_pieces, read_piece, read_vtu, snapshots  # scripts/ is on sys.path
-from mpi_launch import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.csv_reader import read_csv
+from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.runner import check_case, run_quiet
+from houle_tools.vtu_reader import pvtu_pieces, read_piece, read_vtu, snapshots
 
 
 # --expect-balance-gain: the effect of the last rebalance of a run on several processes
@@ -181,8 +180,7 @@ def slab_bounds(x0, n):
 
 
 def first_dt(houle, case, sets):
-    out = subprocess.run([houle, "check", case] + sets, check=True, capture_output=True, text=True).stdout
-    return float(re.search(r"initial dt = ([0-9.e+-]+) s", out).group(1))
+    return check_case(houle, case, sets)["initial_dt"]
 
 
 def main():
@@ -232,16 +230,13 @@ def main():
     def run(tag, prefix):
         out = os.path.join(args.out, tag)
         cmd = prefix + [args.houle, "run", args.case, "--threads", "1", "--out", out] + sets
-        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit(f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
+        run_quiet(cmd, env=env)
         return out
 
     serial = run("serial", [])
     ref = by_id(last_snapshot(serial))
     first = by_id(read_vtu(snapshots(serial)[0][1]))
-    dx = float(re.search(r"dx = ([0-9.e+-]+) m", subprocess.run(
-        [args.houle, "check", args.case] + sets, capture_output=True, text=True).stdout).group(1))
+    dx = check_case(args.houle, args.case, sets)["dx"]
     scale_u = max(float(np.max(np.linalg.norm(ref["velocity"], axis=1))), 1e-12)
     rho0 = float(np.median(ref["density"]))
     failed = False

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Checkpoints, restarts and interrupts of parallel runs against the uninterrupted serial run,
-particle by particle (by id) and series by series (scripts/mpi_compare.py; docs/cluster.md).
+particle by particle (by id) and series by series (houle_tools.mpi_compare; docs/cluster.md).
 Exits 1 when a difference passes its tolerance.
 
 --scenario restart: a run to t_end / 2 on N1 processes writes its final checkpoint, a run on N2
@@ -15,13 +15,12 @@ processes with exit code 2, before anything is written.
 all processes must stop at the same step, write the checkpoint and the outputs and exit with
 code 5; --resume on 2 processes then ends where the serial run ends, to --tolerance.
 
-  /usr/bin/python3 scripts/mpi_restart.py --houle build/houle --case cases/dam_break_2d.toml \\
+  PYTHONPATH=python /usr/bin/python3 -m houle_tools.mpi_restart --houle build/houle --case cases/dam_break_2d.toml \\
       --out /tmp/restart --scenario restart
 """
 import argparse
 import json
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -30,8 +29,9 @@ import time
 
 import numpy as np
 
-from mpi_compare import compare, first_dt, last_snapshot, by_id
-from mpi_launch import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.mpi import add_mpiexec_option, mpi_env, mpirun
+from houle_tools.mpi_compare import by_id, compare, first_dt, last_snapshot
+from houle_tools.runner import check_case, run_quiet
 
 
 def rank_pids(mpirun_pid):
@@ -92,17 +92,13 @@ def main():
         """Runs on n processes (0: serial, without mpirun) into args.out/tag."""
         out = os.path.join(args.out, tag)
         cmd = command(n, out, t, extra)
-        r = subprocess.run(cmd, env=env, capture_output=True, text=True)
-        if r.returncode != expect:
-            sys.exit(f"{' '.join(cmd)}: exit code {r.returncode}, expected {expect}:\n"
-                     f"{r.stdout}\n{r.stderr}")
+        run_quiet(cmd, env=env, expect=expect)
         return out
 
     serial = run(0, "serial", t_end)
     ref = by_id(last_snapshot(serial))
     ref_run = json.load(open(os.path.join(serial, "run.json")))
-    dx = float(re.search(r"dx = ([0-9.e+-]+) m", subprocess.run(
-        [args.houle, "check", args.case] + sets, capture_output=True, text=True).stdout).group(1))
+    dx = check_case(args.houle, args.case, sets)["dx"]
     scale_u = max(float(np.max(np.linalg.norm(ref["velocity"], axis=1))), 1e-12)
     rho0 = float(np.median(ref["density"]))
     print(f"{args.case}: t_end = {t_end:.4g} s ({ref_run['steps']} steps), "
