@@ -589,7 +589,9 @@ TEST(CaseFile, SchemePresetsAreCompleteAndAKeyGivenWins) {
       for (const auto& [key, literal] : p.values)
         if (key == k->key) {
           ++found;
-          if (&p == &presets.front()) EXPECT_EQ(literal, k->default_text) << k->key;
+          if (&p == &presets.front()) {
+            EXPECT_EQ(literal, k->default_text) << k->key;
+          }
         }
       EXPECT_EQ(found, 1U) << "preset " << p.name << " must give scheme." << k->key << " once";
     }
