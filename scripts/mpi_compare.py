@@ -116,7 +116,8 @@ def by_id(snap):
 def series_scales(name, header, x):
     """The scale of each column of a series: its largest value; in forces.csv the largest of its
     kind (forces, or impulses and momenta: one unit), since a component that vanishes by symmetry
-    has only round-off to compare."""
+    has only round-off to compare; in diagnostics.csv the energy budget's columns the largest
+    energy."""
     col = np.max(np.where(np.isnan(x), 0.0, np.abs(x)), axis=0)
     if name == "forces.csv":
         impulse = np.array(["_impulse_" in h or "_safeguard_" in h or h.startswith("momentum_")
@@ -127,6 +128,16 @@ def series_scales(name, header, x):
             col[force] = np.max(col[force])
         if impulse.any():
             col[impulse] = np.max(col[impulse])
+    if name == "diagnostics.csv":
+        # The energy budget (docs/running.md): energy_change and scheme_change are differences of
+        # total energies, whose round-off is that of the energies summed over the processes in
+        # another order; the integrals share their unit. All take the largest energy as scale.
+        energy = np.array([h in ("kinetic", "potential", "elastic", "total_energy")
+                           for h in header])
+        budget = np.array([h in ("energy_change", "wall_work", "safeguard_work",
+                                 "damping_removed", "scheme_change") for h in header])
+        if energy.any() and budget.any():
+            col[budget] = np.max(col[energy | budget])
     return np.maximum(col, 1e-300)
 
 

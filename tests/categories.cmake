@@ -15,6 +15,9 @@ set(houle_test_categories
   "^(HydrostaticTank\\.EnergyDoesNotGrow|StandingWave\\.LinearJumpEnergyBudget)" conservation
   "^(MomentumTest|SymmetricPairLoopTest|WallForceTest|Determinism|EmptySlabs|SlabDecomposition|Rebalance|CellGridTest|Restart)[./]" conservation
   "^(RusanovTest\\.FluxIsConservative|WallForce\\.StageWeights)" conservation
+  "^EnergyBudget\\.(WaveFlumeDamping|ClosedStillTank|SafeguardKick)" conservation
+  "^EnergyBudget\\.ShakenTank" theory
+  "^EnergyBudget\\.Check" interface
   # Theory: analytic solutions, published values, properties of an operator.
   "^(Kernel|SphOperatorsTest|TaitEosTest|Wave(Dispersion|Piston|Stokes|Analysis|Flume)|Solitary|Piston|SmoothRamp|TimeSeriesMotion\\.(Passes|Interpolates))" theory
   "^(HydrostaticTank|StandingWave|DamBreak|Foreshore|ShakenTank|ReflectionAnalysis|FlumeAnalysis|RusanovTest|FluxReconstructionTest|GhostTest|GhostWallMotionTest|DampingZone|WallForce|SurfaceGauge(Test)?|TimeStep(Test)?|IntegratorOrder(Test)?)[./]" theory

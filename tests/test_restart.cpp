@@ -196,6 +196,54 @@ TEST(Restart, RefusesAnotherCaseOrADamagedCheckpointAndWritesNothing) {
   EXPECT_FALSE(fs::exists(tmp.path() / "c"));
 }
 
+/// A copy of checkpoint `from` without the record `drop`: a checkpoint of an older houle.
+void write_without(const fs::path& from, const fs::path& to, const std::string& drop) {
+  const CheckpointReader r = CheckpointReader::read(from);
+  CheckpointWriter w;
+  for (const std::string& name : r.names()) {
+    if (name == drop) continue;
+    // The record's type: the typed getters refuse the others.
+    try {
+      w.put(name, std::span<const double>(r.f64(name)));
+      continue;
+    } catch (const CheckpointError&) {
+    }
+    try {
+      w.put(name, std::span<const std::uint64_t>(r.u64(name)));
+      continue;
+    } catch (const CheckpointError&) {
+    }
+    try {
+      w.put(name, std::span<const std::uint32_t>(r.u32(name)));
+      continue;
+    } catch (const CheckpointError&) {
+    }
+    w.put_text(name, r.text(name));
+  }
+  w.write(to);
+}
+
+// A checkpoint written before the energy budget of diagnostics.csv (without its records) cannot
+// continue the budget: it is refused, naming the missing record, and nothing is written. The
+// same file with every record copied is accepted (the copy itself is faithful).
+TEST(Restart, RefusesACheckpointWithoutTheEnergyBudget) {
+  test::TempDir tmp("houle_restart_");
+  const CaseConfig c =
+      test::shipped_case("dam_break_2d.toml",
+                         {"simulation.dx=0.03", "simulation.t_end=0.004", "output.interval=0.002"});
+  const RunSummary done = run(c, tmp.path() / "a");
+  for (const char* record : {"run.energy", "solver.safeguard_work"}) {
+    const fs::path old = tmp.path() / (std::string(record) + ".houle");
+    write_without(done.checkpoint, old, record);
+    const std::string msg = refusal(c, tmp.path() / "b", old);
+    EXPECT_NE(msg.find(record), std::string::npos) << msg;
+    EXPECT_NE(msg.find("without the energy budget"), std::string::npos) << msg;
+    EXPECT_FALSE(fs::exists(tmp.path() / "b")) << "a refused restart must write nothing";
+  }
+  write_without(done.checkpoint, tmp.path() / "copy.houle", "");
+  EXPECT_NO_THROW(run(c, tmp.path() / "b", -1, tmp.path() / "copy.houle"));
+}
+
 // In a folder, a damaged newest checkpoint is passed over (with a warning) for the one before.
 TEST(Restart, ResumeSkipsADamagedNewestCheckpoint) {
   test::TempDir tmp("houle_restart_");

@@ -210,6 +210,16 @@ int main(int argc, char** argv) {
                1e-6 * static_cast<double>(s.fluid_particles * s.steps) /
                    std::max(s.wall_seconds, 1e-9),
                s.wall_crossings, s.out_dir.string());
+    if (s.energy.available) {
+      // The energy budget (docs/running.md): J in 3D, J/m in 2D.
+      const houle::RunSummary::Energy& e = s.energy;
+      const char* unit = config.simulation.dimension == 2 ? "J/m" : "J";
+      fmt::print("energy ({}): change {:.4g} = wall work {:.4g} - damping {:.4g} + scheme {:.4g}; "
+                 "scheme's largest gain {:.3g} at t = {:.4g} s, allowance {:.3g}: {}\n",
+                 unit, e.energy_change, e.wall_work, e.damping_removed, e.scheme_change,
+                 e.scheme_change_max, e.scheme_change_max_time, e.allowance,
+                 e.creates_energy ? "the scheme CREATED energy" : "the scheme created no energy");
+    }
     return 0;
   } catch (const houle::BlowUp& e) {
     fmt::print(stderr, "\nerror: {}\nthe outputs written before the blow-up are intact in {}/\n",

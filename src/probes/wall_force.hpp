@@ -33,20 +33,24 @@ template <int D, bool Viscosity>
 void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
                       const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
                       const FluidRatesOptions& opt, const std::vector<Wall<D>>& walls,
-                      std::vector<Vec<D>>& force);
+                      std::vector<Vec<D>>& force, std::uint64_t wall_mask);
 } // namespace detail
 
 /// Force of every wall on the fluid (N; N/m in 2D) from the view `v` built on the fluid and the
 /// ghosts `g`. `walls` gives the normals, in the order the ghosts' wall bits refer to.
+/// `wall_mask` (bit w for wall w) restricts the work to the ghosts of those walls: the forces of
+/// the walls in the mask are what they are without it, bit for bit; the others' are incomplete
+/// (the energy budget needs only the moving walls, probes/energy_budget.hpp).
 template <int D>
 void wall_forces(const NeighborView<D>& v, const GhostSet<D>& g, const std::vector<Wall<D>>& walls,
                  const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
-                 const FluidRatesOptions& opt, std::vector<Vec<D>>& force) {
+                 const FluidRatesOptions& opt, std::vector<Vec<D>>& force,
+                 std::uint64_t wall_mask = ~std::uint64_t{0}) {
   force.assign(walls.size(), Vec<D>::zero());
   if (opt.alpha_viscosity > 0.0)
-    detail::add_ghost_forces<D, true>(v, g, kernel, gravity, opt, walls, force);
+    detail::add_ghost_forces<D, true>(v, g, kernel, gravity, opt, walls, force, wall_mask);
   else
-    detail::add_ghost_forces<D, false>(v, g, kernel, gravity, opt, walls, force);
+    detail::add_ghost_forces<D, false>(v, g, kernel, gravity, opt, walls, force, wall_mask);
 }
 
 namespace detail {
@@ -55,7 +59,7 @@ template <int D, bool Viscosity>
 void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
                       const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
                       const FluidRatesOptions& opt, const std::vector<Wall<D>>& walls,
-                      std::vector<Vec<D>>& force) {
+                      std::vector<Vec<D>>& force, std::uint64_t wall_mask) {
   // FluidRates provides the pair formula only; its outputs are never written (no finish call).
   // The momentum sums do not depend on the density flux, hence JumpForm::none.
   std::vector<Vec<D>> unused_dudt;
@@ -65,7 +69,7 @@ void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
   for (std::uint32_t k = 0; k < v.size(); ++k) {
     if (!v.is_ghost(k)) continue;
     const std::uint64_t bits = g.walls[v.ghost_index(k)];
-    if (bits == 0) continue;
+    if ((bits & wall_mask) == 0) continue;
     Vec<D> f = Vec<D>::zero();
     v.for_each_near(v.position(k), kernel.radius2(),
                     [&](std::uint32_t l, const Vec<D>& x_kl, double r2) {

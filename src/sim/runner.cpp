@@ -1,8 +1,10 @@
 #include "sim/runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -25,6 +27,7 @@
 #include "parallel/global_series.hpp"
 #include "parallel/vector_sum.hpp"
 #include "probes/diagnostics.hpp"
+#include "probes/energy_budget.hpp"
 #include "probes/pressure_probe.hpp"
 #include "probes/surface_gauge.hpp"
 #include "probes/wall_force.hpp"
@@ -91,6 +94,8 @@ public:
     z_lo_ = lo[D - 1];
     z_hi_ = hi[D - 1];
     if (c.output.forces) start_force_meter(); // every process: the wall forces are global sums
+    start_energy_meter();
+    install_stage_observer();
     // parallel: the root process writes every file (docs/cluster.md); a restart it refuses
     // while restoring the series is refused by every process.
     std::exception_ptr refused;
@@ -131,7 +136,8 @@ public:
     if (!c.gauges.empty()) open_series(gauges_csv_, "gauges.csv", cols);
     open_series(diag_csv_, "diagnostics.csv",
                 {"time", "step", "dt", "kinetic", "potential", "elastic", "total_energy", "mass",
-                 "max_density_error", "max_speed", "wall_crossings"});
+                 "max_density_error", "max_speed", "wall_crossings", "energy_change", "wall_work",
+                 "safeguard_work", "damping_removed", "scheme_change"});
     if (c.output.forces) start_wall_forces();
   }
 
@@ -164,6 +170,7 @@ public:
         // A zero-length step would loop forever; due events are handled before stepping.
         solver_.step(t_stop > solver_.time() ? t_stop : t_end, sample);
         if (force_meter_) force_meter_->end_step(solver_.last_dt());
+        if (energy_meter_) energy_meter_->end_step(solver_.last_dt());
         if (field_.due(solver_.time())) write_snapshot();
         if (checkpoint_due()) write_checkpoint();
         progress();
@@ -209,7 +216,10 @@ public:
       particles_per_process_[static_cast<std::size_t>(comm.rank())] = solver_.particles().size();
       comm.sum(particles_per_process_);
     }
-    if (root_) write_run_json(s);
+    if (root_) {
+      s.energy = energy_summary(s.fluid_particles);
+      write_run_json(s);
+    }
     return s;
   }
 
@@ -252,10 +262,16 @@ private:
       const Diagnostics d = parallel::global_diagnostics(solver_);
       const double crossings =
           static_cast<double>(parallel::Communicator::world().sum(solver_.wall_crossings()));
+      // The energy budget (probes/energy_budget.hpp): E - E(0) = W_walls - D_damping + R.
+      const double change = d.total() - energy0_;
+      const double safeguard = solver_.safeguard_work();
+      const double work = (energy_meter_ ? energy_meter_->wall_work() : 0.0) + safeguard;
+      const double damped = energy_meter_ ? energy_meter_->damping_removed() : 0.0;
       if (diag_csv_)
         diag_csv_->append({t, static_cast<double>(solver_.step_count()), solver_.last_dt(),
                            d.kinetic, d.potential, d.elastic, d.total(), d.mass,
-                           d.max_density_error, d.max_speed, crossings});
+                           d.max_density_error, d.max_speed, crossings, change, work, safeguard,
+                           damped, change - work + damped});
       ++diag_.next;
     }
     if (force_.due(t)) {
@@ -289,13 +305,95 @@ private:
         impulse[k / D][static_cast<int>(k % D)] = restart_impulse_[k];
       force_meter_->set_impulse(std::move(impulse));
     }
+  }
+
+  /// The energy budget's meter (probes/energy_budget.hpp), where something can put energy in or
+  /// take it out: a moving wall, a damping zone. Without either its integrals are exactly 0.
+  void start_energy_meter() {
+    if (!restart_) energy0_ = parallel::global_diagnostics(solver_).total(); // every process
+    moving_walls_ = moving_walls(solver_.walls());
+    if (moving_walls_ == 0 && c_.dampings.empty()) return;
+    energy_meter_.emplace(solver_.stages());
+    energy_meter_->restore(restart_energy_[0], restart_energy_[1]);
+  }
+
+  /// After the rates of every Runge-Kutta stage: the wall force meter and the energy meter.
+  void install_stage_observer() {
+    if (!force_meter_ && !energy_meter_) return;
     solver_.set_stage_observer([this](std::size_t s, const NeighborView<D>& v) {
-      force_meter_->observe(s, v, solver_.ghosts(), solver_.walls(), solver_.kernel(),
-                            solver_.gravity(), solver_.fluid_rates_options());
-      // parallel: the forces on all processes' particles: the impulse is global, the same on
-      // every process (a checkpoint stores it as it is).
-      parallel::sum_over_processes(parallel::Communicator::world(), force_meter_->stage_force(s));
+      const auto& comm = parallel::Communicator::world();
+      if (force_meter_) {
+        force_meter_->observe(s, v, solver_.ghosts(), solver_.walls(), solver_.kernel(),
+                              solver_.gravity(), solver_.fluid_rates_options());
+        // parallel: the forces on all processes' particles: the impulse is global, the same on
+        // every process (a checkpoint stores it as it is).
+        parallel::sum_over_processes(comm, force_meter_->stage_force(s));
+      }
+      if (energy_meter_) {
+        EnergyBudgetMeter::Power& p = energy_meter_->stage(s);
+        p.walls = 0.0;
+        if (moving_walls_ != 0) { // the moving walls' ghosts only, at the stage's time
+          wall_forces(v, solver_.ghosts(), solver_.walls(), solver_.kernel(), solver_.gravity(),
+                      solver_.fluid_rates_options(), energy_force_, moving_walls_);
+          p.walls = wall_power(energy_force_, solver_.wall_states(solver_.rates_time()));
+        }
+        p.forcing = solver_.forcing_power();
+        // parallel: the powers of all processes: the integrals are global (as the impulse).
+        double both[2] = {p.walls, p.forcing};
+        if (comm.size() > 1) comm.sum(both);
+        p.walls = both[0];
+        p.forcing = both[1];
+      }
     });
+  }
+
+  /// The energy check of the whole diagnostics series (the rows restored from a checkpoint
+  /// included): probes/energy_budget.hpp's EnergyCheck on the columns of diagnostics.csv.
+  RunSummary::Energy energy_summary(std::size_t particles) const {
+    RunSummary::Energy e;
+    if (!diag_csv_) return e;
+    const std::string& text = diag_csv_->text();
+    const std::vector<std::string>& cols = diag_csv_->columns();
+    const auto column = [&](const char* name) {
+      return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+    };
+    const std::size_t k_t = column("time"), k_kin = column("kinetic"), k_pot = column("potential"),
+                      k_el = column("elastic"), k_w = column("wall_work"),
+                      k_d = column("damping_removed"), k_r = column("scheme_change"),
+                      k_e = column("energy_change");
+    std::vector<EnergyCheck::Row> rows;
+    std::vector<double> last;
+    std::size_t at = text.find('\n') + 1; // past the header
+    while (at < text.size()) {
+      std::size_t end = text.find('\n', at);
+      if (end == std::string::npos) end = text.size();
+      std::vector<double> v;
+      const char* c = text.c_str() + at;
+      const char* stop = text.c_str() + end;
+      while (c < stop) {
+        char* next = nullptr;
+        v.push_back(std::strtod(c, &next));
+        c = next < stop && *next == ',' ? next + 1 : stop;
+      }
+      at = end + 1;
+      if (v.size() != cols.size()) continue;
+      rows.push_back({v[k_t], v[k_kin], v[k_pot], v[k_el], v[k_w], v[k_d], v[k_r]});
+      last = std::move(v);
+    }
+    if (rows.empty()) return e;
+    const EnergyCheck check = check_energy(rows, particles);
+    e.available = true;
+    e.energy_change = last[k_e];
+    e.wall_work = last[k_w];
+    e.damping_removed = last[k_d];
+    e.scheme_change = last[k_r];
+    e.scheme_change_max = check.scheme_change_max;
+    e.scheme_change_max_time = check.time_of_max;
+    e.scheme_change_min = check.scheme_change_min;
+    e.energy_scale = check.energy_scale;
+    e.allowance = check.allowance();
+    e.creates_energy = !check.ok();
+    return e;
   }
 
   void sample_wall_forces(double t, const NeighborView<D>& v) {
@@ -445,6 +543,13 @@ private:
           flat.push_back(f[k]);
       w.put("run.wall_impulse", std::span<const double>(flat));
     }
+    {
+      // The energy budget: E(0) and the integrals of the wall work and the damping (global: the
+      // same on every process); the safeguard's work is the solver's.
+      const double energy[3] = {energy0_, energy_meter_ ? energy_meter_->wall_work() : 0.0,
+                                energy_meter_ ? energy_meter_->damping_removed() : 0.0};
+      w.put("run.energy", std::span<const double>(energy));
+    }
     w.put("run.wall_seconds", wall_seconds());
     std::vector<double> times;
     std::string files;
@@ -517,6 +622,18 @@ private:
                                   r.u64_scalar("run.next_gauge"),
                                   r.u64_scalar("run.next_diagnostics")};
     const double wall = r.f64_scalar("run.wall_seconds");
+    // A checkpoint written before the energy budget of diagnostics.csv has neither E(0) nor the
+    // integrals: its continuation could not account for the energy.
+    if (!r.has("run.energy"))
+      r.fail(Kind::incompatible,
+             "written by a houle without the energy budget of diagnostics.csv (no record "
+             "'run.energy'): finish that run with the houle that wrote it, or start this one "
+             "from t = 0");
+    const std::vector<double> energy = r.f64("run.energy");
+    if (energy.size() != 3)
+      r.fail(Kind::damaged, fmt::format("record 'run.energy' has {} values, expected 3 (E(0), "
+                                        "wall work, damping removed)",
+                                        energy.size()));
     restart_pvd_times_ = r.f64("pvd.times");
     restart_pvd_files_ = r.text("pvd.files");
     restore_solver<D>(r, solver_);
@@ -526,6 +643,8 @@ private:
     diag_.next = next[3];
     force_.next = r.u64_scalar("run.next_force");
     if (c_.output.forces) restart_impulse_ = r.f64("run.wall_impulse");
+    energy0_ = energy[0];
+    restart_energy_ = {energy[1], energy[2]};
     wall_before_ = wall;
     if (checkpoint_.interval > 0)
       checkpoint_.next = next_index(checkpoint_.interval, solver_.time());
@@ -589,6 +708,20 @@ private:
       per_wall[solver_.walls()[k].name] = crossings_per_wall_[k];
     j["wall_crossings"] = {
         {"total", s.wall_crossings}, {"max_penetration", max_penetration_}, {"per_wall", per_wall}};
+    if (s.energy.available) { // docs/running.md, "Energy budget"
+      const RunSummary::Energy& e = s.energy;
+      j["energy"] = {{"initial", energy0_},
+                     {"change", e.energy_change},
+                     {"wall_work", e.wall_work},
+                     {"damping_removed", e.damping_removed},
+                     {"scheme_change", e.scheme_change},
+                     {"scheme_change_max", e.scheme_change_max},
+                     {"scheme_change_max_time", e.scheme_change_max_time},
+                     {"scheme_change_min", e.scheme_change_min},
+                     {"energy_scale", e.energy_scale},
+                     {"allowance", e.allowance},
+                     {"creates_energy", e.creates_energy}};
+    }
     j["status"] = s.interrupted ? "interrupted" : "done";
     j["checkpoint"] = last_checkpoint_.string();
     j["threads"] = s.threads;
@@ -640,6 +773,11 @@ private:
   std::optional<PvdSeries> pvd_;
   std::optional<CsvSeries> probes_csv_, gauges_csv_, diag_csv_, forces_csv_;
   std::optional<WallForceMeter<D>> force_meter_;
+  std::optional<EnergyBudgetMeter> energy_meter_;
+  std::uint64_t moving_walls_ = 0;               ///< bit w: wall w moves
+  std::vector<Vec<D>> energy_force_;             ///< the moving walls' forces at a stage
+  double energy0_ = 0.0;                         ///< E(0), global
+  std::array<double, 2> restart_energy_{{0, 0}}; ///< wall work, damping removed of the restart
   std::vector<Vec<D>> force_now_;
   std::vector<double> restart_impulse_;     ///< the wall impulse of the restart checkpoint
   std::vector<CsvSeries*> series_;          ///< every open series, for flushes and checkpoints

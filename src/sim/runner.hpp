@@ -45,6 +45,16 @@ struct RunSummary {
   std::filesystem::path out_dir;
   bool interrupted = false;         ///< stopped by stop_requested before t_end
   std::filesystem::path checkpoint; ///< the last checkpoint written
+  /// The energy budget at the end (probes/energy_budget.hpp; J, or J/m in 2D): the last row of
+  /// diagnostics.csv and the check "the scheme never creates energy" over all its rows. Set on
+  /// the first process only.
+  struct Energy {
+    bool available = false; ///< false without diagnostics rows
+    double energy_change = 0.0, wall_work = 0.0, damping_removed = 0.0, scheme_change = 0.0;
+    double scheme_change_max = 0.0, scheme_change_max_time = 0.0, scheme_change_min = 0.0;
+    double energy_scale = 0.0, allowance = 0.0;
+    bool creates_energy = false; ///< scheme_change_max above the allowance
+  } energy;
 };
 
 /// Runs the case, from t = 0 or from a checkpoint. Throws BlowUp (sim/solver.hpp) on a numerical

@@ -25,6 +25,7 @@
 #include "parallel/vector_sum.hpp"
 #include "physics/evaluate_rates.hpp"
 #include "physics/tait_eos.hpp"
+#include "probes/energy_budget.hpp"
 
 namespace houle {
 
@@ -84,6 +85,10 @@ public:
   /// in 2D): the part of a wall's action outside the momentum equation (src/probes/wall_force.hpp).
   /// On several processes, that of all of them (the same on every process).
   const std::vector<Vec<D>>& safeguard_impulse() const { return safeguard_impulse_; }
+  /// Work of the safeguard's reflections on the fluid since t = 0, sum of J_w . u_w over its kicks
+  /// (J; J/m in 2D; probes/energy_budget.hpp): nonzero only at moving walls. On several processes,
+  /// that of all of them.
+  double safeguard_work() const { return safeguard_work_; }
   /// Deepest penetration behind a wall caught by the safeguard (m).
   double max_wall_penetration() const { return crossing_stats_.max_depth; }
   std::size_t max_ghosts() const { return max_ghosts_; }
@@ -99,6 +104,7 @@ public:
     std::size_t max_ghosts = 0;
     CrossingStats crossing_stats;
     std::vector<Vec<D>> safeguard_impulse; ///< momentum given by each wall's safeguard since t = 0
+    double safeguard_work = 0.0;           ///< work of the safeguard's kicks since t = 0
   };
   History history() const {
     return {t_,
@@ -109,7 +115,8 @@ public:
             crossings_,
             max_ghosts_,
             crossing_stats_,
-            safeguard_impulse_};
+            safeguard_impulse_,
+            safeguard_work_};
   }
   /// Restores a checkpointed state. The particles keep their stored order: the cell order of the
   /// sums, hence every bit of the continuation, depends on it. On several processes (a domain
@@ -128,6 +135,7 @@ public:
     max_ghosts_ = h.max_ghosts;
     crossing_stats_ = h.crossing_stats;
     if (h.safeguard_impulse.size() == walls_.size()) safeguard_impulse_ = h.safeguard_impulse;
+    safeguard_work_ = h.safeguard_work;
   }
   // --- parallel (src/parallel/): the subdomain of this process, null with one process --------
   void set_domain(std::shared_ptr<parallel::SlabDomain<D>> d) { domain_ = std::move(d); }
@@ -172,8 +180,20 @@ public:
     drhodt_.resize(p_.size());
     pairs_ += evaluate_fluid_rates(view_, kernel_, g_, fluid_rates_options(), dudt_, drhodt_);
     ++rhs_evals_;
-    if (acceleration_hook_) acceleration_hook_(t, p_, dudt_);
+    rates_time_ = t;
+    if (acceleration_hook_) {
+      dudt_free_ = dudt_;
+      acceleration_hook_(t, p_, dudt_);
+      forcing_power_ = houle::forcing_power(p_, dudt_free_, dudt_);
+    }
   }
+
+  /// The time of the last right-hand-side evaluation (a stage's t^n + c_s dt).
+  double rates_time() const { return rates_time_; }
+  /// The power the acceleration hook added to this process's fluid at the last evaluation,
+  /// sum_i m_i u_i . (a'_i - a_i) (W; W/m in 2D; probes/energy_budget.hpp): <= 0 for damping
+  /// zones, 0 without a hook.
+  double forcing_power() const { return forcing_power_; }
 
   /// A hook that may modify the accelerations after each evaluation (damping zones).
   using AccelerationHook = std::function<void(double, const ParticleSet<D>&, std::vector<Vec<D>>&)>;
@@ -244,8 +264,8 @@ public:
       // Wall positions at the end of this stage: t + dt for the first two RK3 stages' updates
       // (the third lands at t + dt as well).
       stage_kick_.assign(walls_.size(), Vec<D>::zero());
-      crossings_ += reflect_crossings(p_, wall_states(t_ + stage_end_offset(s) * dt),
-                                      &crossing_stats_, &stage_kick_);
+      const std::vector<WallState<D>> walls_then = wall_states(t_ + stage_end_offset(s) * dt);
+      crossings_ += reflect_crossings(p_, walls_then, &crossing_stats_, &stage_kick_);
       // parallel: the safeguard's momentum of all processes, so that safeguard_impulse_ is
       // global, the same on every process (a checkpoint stores it as it is).
       if (domain_) parallel::sum_over_processes(domain_->comm(), stage_kick_);
@@ -253,6 +273,9 @@ public:
       const double carried = ssp_stage_weight(stages_, s) / (1.0 - st.alpha);
       for (std::size_t w = 0; w < walls_.size(); ++w)
         safeguard_impulse_[w] += stage_kick_[w] * carried;
+      // The kicks' work, J . u_w, the exact kinetic energy of a reflection off a wall moving at
+      // u_w (0 at a fixed wall), carried to U^(n+1) with the same weight (first order in the kick).
+      safeguard_work_ += wall_power(stage_kick_, walls_then) * carried;
     }
     t_ += dt;
     dt_ = dt;
@@ -335,10 +358,11 @@ private:
 
   GhostSet<D> ghosts_;
   NeighborView<D> view_;
-  std::vector<Vec<D>> dudt_, pos0_, vel0_;
+  std::vector<Vec<D>> dudt_, dudt_free_, pos0_, vel0_;
   std::vector<double> drhodt_, rho0_;
   CrossingStats crossing_stats_;
   std::vector<Vec<D>> safeguard_impulse_, stage_kick_;
+  double safeguard_work_ = 0.0, forcing_power_ = 0.0, rates_time_ = 0.0;
   AccelerationHook acceleration_hook_;
   StageObserver stage_observer_;
 

@@ -85,6 +85,7 @@ void save_solver(CheckpointWriter& w, const Solver<D>& s, const ParticleSet<D>& 
   w.put("solver.max_penetration", h.crossing_stats.max_depth);
   w.put("solver.safeguard_impulse",
         std::span<const double>(detail::flatten<D>(h.safeguard_impulse)));
+  w.put("solver.safeguard_work", h.safeguard_work);
   w.put("particles.count", std::uint64_t{particles.size()});
   particles.for_each_named_field([&w](const char* name, const auto& v) {
     detail::put_field<D>(w, std::string("particles.") + name, v);
@@ -142,6 +143,13 @@ template <int D> void restore_solver(const CheckpointReader& r, Solver<D>& s) {
     for (std::size_t k = 0; k < kick.size(); ++k)
       h.safeguard_impulse[k / D][static_cast<int>(k % D)] = kick[k];
   }
+  // Checkpoints written before the energy budget of diagnostics.csv (docs/running.md) lack the
+  // safeguard's work: their continuation could not account for the energy, so they are refused.
+  if (!r.has("solver.safeguard_work"))
+    r.fail(Kind::incompatible,
+           "written by a houle without the energy budget (no record 'solver.safeguard_work'): "
+           "finish that run with the houle that wrote it, or start this one from t = 0");
+  h.safeguard_work = r.f64_scalar("solver.safeguard_work");
   if (h.crossing_stats.per_wall.size() != s.walls().size())
     r.fail(Kind::damaged, "record 'solver.crossings_per_wall' does not have one value per wall");
   // The walls must stand where they stood: a changed motion or time-series file would not be
