@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Plots of a run's time series: OUT_DIR/probes.csv (wall pressure) and OUT_DIR/gauges.csv
-(free-surface elevation), one PNG each, every column against time (docs/render.md).
+(free-surface elevation), one PNG each, every column against time (docs/render.md); a probe's
+filtered column `<name>_filtered` is drawn over its raw one, in the same colour.
 
     /usr/bin/python3 scripts/plot_series.py OUT_DIR [--out DIR] [--series probes gauges]
 
@@ -59,8 +60,17 @@ def plot(csv_path, png_path, ylabel, title):
     table = read_series(csv_path)
     fig, ax = plt.subplots(figsize=(8, 4.5))
     time = table["time"]
-    for name in table.names[1:]:
-        ax.plot(time, table[name], label=name, linewidth=1.0)
+    names = table.names[1:]
+    for name in names:
+        if name.endswith("_filtered") and name[: -len("_filtered")] in names:
+            continue  # drawn with its raw column
+        filtered = name + "_filtered"
+        if filtered in names:  # a probe's low-pass column (docs/wall-forces.md): raw light
+            line, = ax.plot(time, table[name], label=f"{name} raw", linewidth=0.6, alpha=0.35)
+            ax.plot(time, table[filtered], label=f"{name} filtered", linewidth=1.2,
+                    color=line.get_color())
+        else:
+            ax.plot(time, table[name], label=name, linewidth=1.0)
     ax.set_xlabel("time (s)")
     ax.set_ylabel(ylabel)
     ax.set_title(f"{title}: {os.path.basename(os.path.dirname(os.path.abspath(csv_path)))}")

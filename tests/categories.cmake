@@ -18,6 +18,8 @@ set(houle_test_categories
   "^EnergyBudget\\.(WaveFlumeDamping|ClosedStillTank|SafeguardKick)" conservation
   "^EnergyBudget\\.ShakenTank" theory
   "^EnergyBudget\\.Check" interface
+  "^(PressureProbe|ProbeFilter)\\." theory
+  "^ProbeKeys\\." interface
   # Theory: analytic solutions, published values, properties of an operator.
   "^(Kernel|SphOperatorsTest|TaitEosTest|Wave(Dispersion|Piston|Stokes|Analysis|Flume)|Solitary|Piston|SmoothRamp|TimeSeriesMotion\\.(Passes|Interpolates))" theory
   "^(HydrostaticTank|StandingWave|DamBreak|Foreshore|ShakenTank|ReflectionAnalysis|FlumeAnalysis|RusanovTest|FluxReconstructionTest|GhostTest|GhostWallMotionTest|DampingZone|WallForce|SurfaceGauge(Test)?|TimeStep(Test)?|IntegratorOrder(Test)?)[./]" theory

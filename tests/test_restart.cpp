@@ -93,11 +93,14 @@ void check_bitwise_restart(const CaseConfig& c, int stop_after) {
 // Diagnostics every 0.1 ms, shorter than the time step: every step lands on a row, so the row
 // written just after the restart reads the restored dt, step and counters. 150 steps with the
 // stop after 23: the particles were reordered by cell at steps 10 and 20 and are again at 30,
-// 40, ... after the restart.
+// 40, ... after the restart. Probes every 0.25 ms: the case's 1 ms filters hold the last
+// samples, refilled from the checkpoint's probes.csv after the restart (one probe moved onto the
+// left wall, in the collapsing column: the downstream wall is still dry).
 TEST(Restart, DamBreakContinuesBitForBit) {
   const CaseConfig c = test::shipped_case(
       "dam_break_2d.toml", {"simulation.dx=0.03", "simulation.t_end=0.015", "output.interval=0.005",
-                            "output.probe_interval=0.001", "output.diagnostics_interval=0.0001"});
+                            "output.probe_interval=0.00025", "output.diagnostics_interval=0.0001",
+                            "probe.3.point=[0.0, 0.1]"});
   check_bitwise_restart(c, 23);
 }
 

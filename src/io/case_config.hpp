@@ -52,6 +52,8 @@ struct FluidSpec {
 struct ProbeSpec {
   std::string name;
   std::vector<double> point; ///< where the pressure is interpolated (m)
+  double diameter = 0.0;  ///< sensing area on a wall (m): a disk (3D), a segment (2D); 0 = a point
+  double filter_ms = 0.0; ///< moving-average window of the filtered column (ms); 0 = none
   int line = 0;
 };
 

@@ -177,6 +177,7 @@ private:
   void fill_names();
   void check_domain();
   void fill_output();
+  void check_probes() const;
   void check_blocks_against_walls() const;
   void check_blocks_overlap() const;
   void fill_and_check_c0();
@@ -1006,6 +1007,47 @@ void CaseReader::fill_output() {
   }
 }
 
+/// A probe's sensing area lies on a wall and in front of the others (docs/wall-forces.md,
+/// "Pressure probes"). A filter window of fewer than 2 samples is a warning (case_warnings.cpp).
+void CaseReader::check_probes() const {
+  const double dx = config_.simulation.dx;
+  for (std::size_t i = 0; i < config_.probes.size(); ++i) {
+    const ProbeSpec& pr = config_.probes[i];
+    const Place p{"probe", static_cast<int>(i)};
+    if (pr.diameter > 0.0) {
+      double nearest = 0.0;
+      const auto on = probe_wall(config_, pr, &nearest);
+      if (!on) {
+        fail_key(p, "diameter",
+                 config_.walls.empty()
+                     ? std::string("a sensing area lies on a wall, and the case has none")
+                     : fmt::format("a sensing area lies on a wall: `point` must be within dx/2 = "
+                                   "{} m of a wall's plane, the nearest is {} m away; use "
+                                   "diameter = 0 for a probe inside the fluid",
+                                   0.5 * dx, nearest));
+      }
+      const WallSpec& wall = config_.walls[*on];
+      for (std::size_t w = 0; w < config_.walls.size(); ++w) {
+        if (w == *on) continue;
+        const WallSpec& other = config_.walls[w];
+        double d = 0.0;
+        for (std::size_t k = 0; k < pr.point.size() && k < other.point.size(); ++k)
+          d += (pr.point[k] - other.point[k]) * other.normal[k];
+        d /= norm(other.normal);
+        const double reach = sensing_reach(wall, other, 0.5 * pr.diameter);
+        if (d < reach - lattice_tolerance * dx) {
+          fail_key(p, "diameter",
+                   fmt::format("the sensing area on wall {} reaches behind wall {}: its centre is "
+                               "{} m in front of it, the area reaches {} m towards it; move the "
+                               "probe or make it at most {} m across",
+                               quote(wall.name), quote(other.name), d, reach,
+                               d > 0.0 ? 2.0 * d * pr.diameter / (2.0 * reach) : 0.0));
+        }
+      }
+    }
+  }
+}
+
 void CaseReader::check_blocks_against_walls() const {
   const double dx = config_.simulation.dx;
   for (std::size_t i = 0; i < config_.fluids.size(); ++i) {
@@ -1106,6 +1148,7 @@ CaseConfig CaseReader::read(std::string_view text) {
   fill_names();
   check_domain();
   fill_output();
+  check_probes();
   check_blocks_against_walls();
   check_blocks_overlap();
   fill_and_check_c0();

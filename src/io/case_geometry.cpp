@@ -198,4 +198,28 @@ VelocityScales velocity_scales(const CaseConfig& c) {
   return {std::sqrt(norm(c.simulation.gravity) * height), height, speed};
 }
 
+std::optional<std::size_t> probe_wall(const CaseConfig& c, const ProbeSpec& p, double* nearest) {
+  std::optional<std::size_t> best;
+  double best_d = INFINITY;
+  for (std::size_t w = 0; w < c.walls.size(); ++w) {
+    const WallSpec& wall = c.walls[w];
+    std::vector<double> r(p.point.size());
+    for (std::size_t k = 0; k < r.size() && k < wall.point.size(); ++k)
+      r[k] = p.point[k] - wall.point[k];
+    const double d = std::abs(dot(r, wall.normal)) / norm(wall.normal);
+    if (d < best_d) {
+      best_d = d;
+      best = w;
+    }
+  }
+  if (nearest) *nearest = best_d;
+  if (best && best_d <= 0.5 * c.simulation.dx) return best;
+  return std::nullopt;
+}
+
+double sensing_reach(const WallSpec& on, const WallSpec& other, double radius) {
+  const double c = dot(on.normal, other.normal) / (norm(on.normal) * norm(other.normal));
+  return radius * std::sqrt(std::max(0.0, 1.0 - c * c));
+}
+
 } // namespace houle::case_detail

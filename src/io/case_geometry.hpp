@@ -131,4 +131,14 @@ struct VelocityScales {
 /// and the fastest initial velocity of a block.
 VelocityScales velocity_scales(const CaseConfig& c);
 
+/// The wall a probe's sensing area lies on (ProbeSpec::diameter, docs/wall-forces.md): the wall
+/// whose plane at t = 0 is nearest to the probe point, if within dx/2 of it. `nearest` receives
+/// that distance (infinity without walls).
+std::optional<std::size_t> probe_wall(const CaseConfig& c, const ProbeSpec& p, double* nearest);
+
+/// How far a sensing area of radius `radius` centred on the plane of `on` reaches towards the
+/// wall `other`: radius sqrt(1 - (n_on . n_other)^2), the extent of a disk (segment) of that
+/// plane along the other wall's normal.
+double sensing_reach(const WallSpec& on, const WallSpec& other, double radius);
+
 } // namespace houle::case_detail

@@ -124,7 +124,9 @@ std::vector<SectionSpec> make_sections() {
        "file interpolated by a cubic Hermite spline. A key that the chosen type does not use is "
        "an error."},
       {"probe", true, false,
-       "A pressure probe: the pressure interpolated at a point, written to probes.csv."},
+       "A pressure probe: the pressure interpolated at a point, or averaged over a sensor's face "
+       "on a wall (`diameter`), written to probes.csv, optionally with a low-pass filtered "
+       "column (`filter_ms`; docs/wall-forces.md)."},
       {"gauge", true, false,
        "A free-surface elevation gauge: the height of the water column above a horizontal "
        "position, written to gauges.csv."},
@@ -568,7 +570,33 @@ std::vector<KeySpec> make_keys() {
                                .presence = Presence::Required,
                                .default_text = "required",
                                .units = "m",
-                               .description = "where the pressure is measured"}),
+                               .description = "where the pressure is measured: the centre of "
+                                              "the sensing area when `diameter` > 0"}),
+      bind<&ProbeSpec::diameter>(
+          {.section = "probe",
+           .key = "diameter",
+           .default_text = "0.0",
+           .units = "m",
+           .description = "sensing area of a probe on a wall, as a pressure transducer's face: the "
+                          "probe reports the mean pressure over the disk of this diameter on the "
+                          "wall (3D), the segment of this length along the wall (2D), sampled at "
+                          "points at most dx/2 apart (docs/wall-forces.md); `point` must be "
+                          "within dx/2 of a wall's plane and the area in front of the other "
+                          "walls; 0 is a point probe",
+           .range = non_negative("a sensing area has a size >= 0")}),
+      bind<&ProbeSpec::filter_ms>(
+          {.section = "probe",
+           .key = "filter_ms",
+           .default_text = "0.0",
+           .units = "ms",
+           .description =
+               "window of a low-pass filter: probes.csv gets a column "
+               "`<name>_filtered` next to the raw one, the mean of the samples of the "
+               "last filter_ms (a causal moving average: -3 dB at 0.443 / window for "
+               "10 samples or more, a delay of half the window; docs/wall-forces.md); "
+               "a window of fewer than 2 samples of `output.probe_interval` is a warning (the "
+               "filtered column is then the raw one); 0 means no filter",
+           .range = non_negative("a filter window is >= 0")}),
       // [[gauge]]
       bind<&GaugeSpec::name>({.section = "gauge",
                               .key = "name",

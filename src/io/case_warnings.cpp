@@ -72,6 +72,23 @@ std::vector<std::string> case_warnings(const CaseConfig& c) {
           100.0 * std::pow(advised / 10.0 / *c.simulation.c0, 2)));
     }
   }
+  // A probe filter whose window holds fewer than 2 samples averages nothing (probe_filter.hpp).
+  for (std::size_t i = 0; i < c.probes.size(); ++i) {
+    const auto& pr = c.probes[i];
+    const double interval = c.output.probe_interval;
+    if (!(pr.filter_ms > 0.0) || !(interval > 0.0)) {
+      continue;
+    }
+    const double window = 1e-3 * pr.filter_ms;
+    const auto samples = static_cast<long>(std::floor(window / interval + 1e-9));
+    if (samples < 2) {
+      out.push_back(fmt::format("{}:{}: [[probe]] #{} '{}': filter_ms = {} holds {} sample{} of "
+                                "output.probe_interval = {} s: the filtered column is the raw "
+                                "one; use filter_ms >= {} or probe_interval <= {} s",
+                                c.source, pr.line, i, pr.name, pr.filter_ms, samples,
+                                samples == 1 ? "" : "s", interval, 2e3 * interval, 0.5 * window));
+    }
+  }
   return out;
 }
 

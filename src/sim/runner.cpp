@@ -15,6 +15,7 @@
 #include "houle/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_file.hpp"
+#include "io/case_geometry.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/checkpoint_store.hpp"
 #include "io/crc32.hpp"
@@ -29,6 +30,7 @@
 #include "probes/diagnostics.hpp"
 #include "probes/energy_budget.hpp"
 #include "probes/pressure_probe.hpp"
+#include "probes/probe_filter.hpp"
 #include "probes/surface_gauge.hpp"
 #include "probes/wall_force.hpp"
 #include "sim/case_fingerprint.hpp"
@@ -55,6 +57,28 @@ double process_cpu_seconds() {
     return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec;
   };
   return sec(u.ru_utime) + sec(u.ru_stime);
+}
+
+/// The rows of a series' text (CsvSeries::text(): a header line, then rows of numbers), those with
+/// `columns` fields; the numbers read back exactly as written (shortest round-trip form).
+std::vector<std::vector<double>> csv_rows(const std::string& text, std::size_t columns) {
+  std::vector<std::vector<double>> rows;
+  std::size_t at = text.find('\n') + 1; // past the header
+  while (at > 0 && at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::vector<double> v;
+    const char* c = text.c_str() + at;
+    const char* stop = text.c_str() + end;
+    while (c < stop) {
+      char* next = nullptr;
+      v.push_back(std::strtod(c, &next));
+      c = next < stop && *next == ',' ? next + 1 : stop;
+    }
+    at = end + 1;
+    if (v.size() == columns) rows.push_back(std::move(v));
+  }
+  return rows;
 }
 
 bool wants(const OutputSpec& o, const std::string& field) {
@@ -85,7 +109,7 @@ public:
     if (!opt.restart_from.empty()) load_restart();
     ensure_directory(opt.out_dir);
     for (const auto& p : c.probes)
-      probe_points_.push_back(to_vec<D>(p.point));
+      add_probe(p);
     for (const auto& g : c.gauges)
       gauge_positions_.push_back(g.position);
     // Vertical search range of the gauges: the domain box.
@@ -127,9 +151,14 @@ public:
       pvd_.emplace(opt.out_dir / "particles.pvd");
     }
     std::vector<std::string> cols{"time"};
-    for (const auto& p : c.probes)
+    for (const auto& p : c.probes) {
       cols.push_back(p.name);
-    if (!c.probes.empty()) open_series(probes_csv_, "probes.csv", cols);
+      if (p.filter_ms > 0.0) cols.push_back(p.name + "_filtered");
+    }
+    if (!c.probes.empty()) {
+      open_series(probes_csv_, "probes.csv", cols);
+      if (restart_) refill_probe_filters();
+    }
     cols = {"time"};
     for (const auto& g : c.gauges)
       cols.push_back(g.name);
@@ -241,9 +270,13 @@ private:
     // parallel: every process takes part in the global values, the root writes them.
     if (probe_.due(t)) {
       if (!probe_points_.empty()) {
+        const std::vector<double> at_points = parallel::probe_values(solver_, v, probe_points_);
         std::vector<double> row{t};
-        for (double x : parallel::probe_values(solver_, v, probe_points_))
-          row.push_back(x);
+        for (std::size_t k = 0; k < probes_.size(); ++k) {
+          const double p = probe_reading(probes_[k], at_points);
+          row.push_back(p);
+          if (probes_[k].filter) row.push_back(probes_[k].filter->add(t, p));
+        }
         if (probes_csv_) probes_csv_->append(row);
       }
       ++probe_.next;
@@ -277,6 +310,49 @@ private:
     if (force_.due(t)) {
       if (force_meter_) sample_wall_forces(t, v);
       ++force_.next;
+    }
+  }
+
+  /// A probe of the case: its sample points (one for a point probe, the sensing area's otherwise:
+  /// probes/pressure_probe.hpp) appended to probe_points_, and its filter.
+  void add_probe(const ProbeSpec& p) {
+    Probe probe;
+    probe.first = probe_points_.size();
+    Vec<D> normal = Vec<D>::zero();
+    if (p.diameter > 0.0) { // the case reader has checked that the probe is on a wall
+      const auto wall = case_detail::probe_wall(c_, p, nullptr);
+      if (!wall) throw std::invalid_argument("probe '" + p.name + "' is on no wall");
+      normal = to_vec<D>(c_.walls[*wall].normal);
+      normal *= 1.0 / norm(normal);
+    }
+    const SensorSamples<D> s =
+        sensor_samples<D>(to_vec<D>(p.point), normal, p.diameter, c_.simulation.dx);
+    probe_points_.insert(probe_points_.end(), s.points.begin(), s.points.end());
+    probe.weights = s.weights;
+    if (p.filter_ms > 0.0) probe.filter.emplace(1e-3 * p.filter_ms);
+    probes_.push_back(std::move(probe));
+  }
+
+  /// The probe's reading from the pressures at every sample point: the point's value, or the
+  /// weighted mean over its sensing area (summed in sample order: the same on any process count).
+  static double probe_reading(const auto& probe, const std::vector<double>& at_points) {
+    if (probe.weights.size() == 1) return at_points[probe.first];
+    double sum = 0.0;
+    for (std::size_t k = 0; k < probe.weights.size(); ++k)
+      sum += probe.weights[k] * at_points[probe.first + k];
+    return sum;
+  }
+
+  /// A restart: the filters' windows refilled from the raw columns of the restored probes.csv
+  /// (the same samples, read back exactly: the filtered column continues bit for bit).
+  void refill_probe_filters() {
+    const auto rows = csv_rows(probes_csv_->text(), probes_csv_->columns().size());
+    for (const auto& row : rows) {
+      std::size_t col = 1;
+      for (auto& probe : probes_) {
+        if (probe.filter) probe.filter->add(row[0], row[col]);
+        col += probe.filter ? 2 : 1;
+      }
     }
   }
 
@@ -361,26 +437,12 @@ private:
                       k_el = column("elastic"), k_w = column("wall_work"),
                       k_d = column("damping_removed"), k_r = column("scheme_change"),
                       k_e = column("energy_change");
+    const std::vector<std::vector<double>> table = csv_rows(text, cols.size());
+    if (table.empty()) return e;
     std::vector<EnergyCheck::Row> rows;
-    std::vector<double> last;
-    std::size_t at = text.find('\n') + 1; // past the header
-    while (at < text.size()) {
-      std::size_t end = text.find('\n', at);
-      if (end == std::string::npos) end = text.size();
-      std::vector<double> v;
-      const char* c = text.c_str() + at;
-      const char* stop = text.c_str() + end;
-      while (c < stop) {
-        char* next = nullptr;
-        v.push_back(std::strtod(c, &next));
-        c = next < stop && *next == ',' ? next + 1 : stop;
-      }
-      at = end + 1;
-      if (v.size() != cols.size()) continue;
+    for (const auto& v : table)
       rows.push_back({v[k_t], v[k_kin], v[k_pot], v[k_el], v[k_w], v[k_d], v[k_r]});
-      last = std::move(v);
-    }
-    if (rows.empty()) return e;
+    const std::vector<double>& last = table.back();
     const EnergyCheck check = check_energy(rows, particles);
     e.available = true;
     e.energy_change = last[k_e];
@@ -792,7 +854,13 @@ private:
   double z_lo_ = 0.0, z_hi_ = 0.0;
   // parallel (src/parallel/global_series.hpp)
   bool root_ = parallel::Communicator::world().is_root();
-  std::vector<Vec<D>> probe_points_;
+  std::vector<Vec<D>> probe_points_; ///< the sample points of every probe, probe after probe
+  struct Probe {
+    std::size_t first = 0;       ///< its first point in probe_points_
+    std::vector<double> weights; ///< of its points (1 for a point probe)
+    std::optional<MovingAverage> filter;
+  };
+  std::vector<Probe> probes_;
   std::vector<std::vector<double>> gauge_positions_;
   NeighborView<D> gauge_view_;
   double cpu_seconds_ = 0.0;
