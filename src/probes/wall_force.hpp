@@ -33,21 +33,25 @@ template <class Rates, int D>
 void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
                       const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
                       const FluidRatesOptions& opt, const std::vector<Wall<D>>& walls,
-                      std::vector<Vec<D>>& force);
+                      std::vector<Vec<D>>& force, std::uint64_t wall_mask);
 } // namespace detail
 
 /// Force of every wall on the fluid (N; N/m in 2D) from the view `v` built on the fluid and the
 /// ghosts `g`. `walls` gives the normals, in the order the ghosts' wall bits refer to.
+/// `wall_mask` (bit w for wall w) restricts the work to the ghosts of those walls: the forces of
+/// the walls in the mask are what they are without it, bit for bit; the others' are incomplete
+/// (the energy budget needs only the moving walls, probes/energy_budget.hpp).
 template <int D>
 void wall_forces(const NeighborView<D>& v, const GhostSet<D>& g, const std::vector<Wall<D>>& walls,
                  const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
-                 const FluidRatesOptions& opt, std::vector<Vec<D>>& force) {
+                 const FluidRatesOptions& opt, std::vector<Vec<D>>& force,
+                 std::uint64_t wall_mask = ~std::uint64_t{0}) {
   force.assign(walls.size(), Vec<D>::zero());
   // The momentum sums do not depend on the density diffusion (it only writes density rates).
   FluidRatesOptions momentum = opt;
   momentum.diffusion = Diffusion::none;
   with_fluid_rates<D>(momentum, [&]<class Rates>() {
-    detail::add_ghost_forces<Rates>(v, g, kernel, gravity, opt, walls, force);
+    detail::add_ghost_forces<Rates>(v, g, kernel, gravity, opt, walls, force, wall_mask);
   });
 }
 
@@ -57,7 +61,7 @@ template <class Rates, int D>
 void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
                       const TruncatedGaussian<D>& kernel, const Vec<D>& gravity,
                       const FluidRatesOptions& opt, const std::vector<Wall<D>>& walls,
-                      std::vector<Vec<D>>& force) {
+                      std::vector<Vec<D>>& force, std::uint64_t wall_mask) {
   // The scheme's rates provide the pair formula only; their outputs are never written (no finish
   // call), and only the momentum sums are read.
   std::vector<Vec<D>> unused_dudt;
@@ -66,7 +70,7 @@ void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
   for (std::uint32_t k = 0; k < v.size(); ++k) {
     if (!v.is_ghost(k)) continue;
     const std::uint64_t bits = g.walls[v.ghost_index(k)];
-    if (bits == 0) continue;
+    if ((bits & wall_mask) == 0) continue;
     Vec<D> f = Vec<D>::zero();
     v.for_each_near(v.position(k), kernel.radius2(),
                     [&](std::uint32_t l, const Vec<D>& x_kl, double r2) {

@@ -1,8 +1,10 @@
 #include "sim/runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -13,6 +15,7 @@
 #include "houle/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_file.hpp"
+#include "io/case_geometry.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/checkpoint_store.hpp"
 #include "io/crc32.hpp"
@@ -25,7 +28,9 @@
 #include "parallel/global_series.hpp"
 #include "parallel/vector_sum.hpp"
 #include "probes/diagnostics.hpp"
+#include "probes/energy_budget.hpp"
 #include "probes/pressure_probe.hpp"
+#include "probes/probe_filter.hpp"
 #include "probes/surface_gauge.hpp"
 #include "probes/wall_force.hpp"
 #include "sim/case_fingerprint.hpp"
@@ -52,6 +57,28 @@ double process_cpu_seconds() {
     return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec;
   };
   return sec(u.ru_utime) + sec(u.ru_stime);
+}
+
+/// The rows of a series' text (CsvSeries::text(): a header line, then rows of numbers), those with
+/// `columns` fields; the numbers read back exactly as written (shortest round-trip form).
+std::vector<std::vector<double>> csv_rows(const std::string& text, std::size_t columns) {
+  std::vector<std::vector<double>> rows;
+  std::size_t at = text.find('\n') + 1; // past the header
+  while (at > 0 && at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::vector<double> v;
+    const char* c = text.c_str() + at;
+    const char* stop = text.c_str() + end;
+    while (c < stop) {
+      char* next = nullptr;
+      v.push_back(std::strtod(c, &next));
+      c = next < stop && *next == ',' ? next + 1 : stop;
+    }
+    at = end + 1;
+    if (v.size() == columns) rows.push_back(std::move(v));
+  }
+  return rows;
 }
 
 bool wants(const OutputSpec& o, const std::string& field) {
@@ -82,7 +109,7 @@ public:
     if (!opt.restart_from.empty()) load_restart();
     ensure_directory(opt.out_dir);
     for (const auto& p : c.probes)
-      probe_points_.push_back(to_vec<D>(p.point));
+      add_probe(p);
     for (const auto& g : c.gauges)
       gauge_positions_.push_back(g.position);
     // Vertical search range of the gauges: the domain box.
@@ -91,6 +118,8 @@ public:
     z_lo_ = lo[D - 1];
     z_hi_ = hi[D - 1];
     if (c.output.forces) start_force_meter(); // every process: the wall forces are global sums
+    start_energy_meter();
+    install_stage_observer();
     // parallel: the root process writes every file (docs/cluster.md); a restart it refuses
     // while restoring the series is refused by every process.
     std::exception_ptr refused;
@@ -122,16 +151,22 @@ public:
       pvd_.emplace(opt.out_dir / "particles.pvd");
     }
     std::vector<std::string> cols{"time"};
-    for (const auto& p : c.probes)
+    for (const auto& p : c.probes) {
       cols.push_back(p.name);
-    if (!c.probes.empty()) open_series(probes_csv_, "probes.csv", cols);
+      if (p.filter_ms > 0.0) cols.push_back(p.name + "_filtered");
+    }
+    if (!c.probes.empty()) {
+      open_series(probes_csv_, "probes.csv", cols);
+      if (restart_) refill_probe_filters();
+    }
     cols = {"time"};
     for (const auto& g : c.gauges)
       cols.push_back(g.name);
     if (!c.gauges.empty()) open_series(gauges_csv_, "gauges.csv", cols);
     open_series(diag_csv_, "diagnostics.csv",
                 {"time", "step", "dt", "kinetic", "potential", "elastic", "total_energy", "mass",
-                 "max_density_error", "max_speed", "wall_crossings"});
+                 "max_density_error", "max_speed", "wall_crossings", "energy_change", "wall_work",
+                 "safeguard_work", "damping_removed", "scheme_change"});
     if (c.output.forces) start_wall_forces();
   }
 
@@ -164,6 +199,7 @@ public:
         // A zero-length step would loop forever; due events are handled before stepping.
         solver_.step(t_stop > solver_.time() ? t_stop : t_end, sample);
         if (force_meter_) force_meter_->end_step(solver_.last_dt());
+        if (energy_meter_) energy_meter_->end_step(solver_.last_dt());
         if (field_.due(solver_.time())) write_snapshot();
         if (checkpoint_due()) write_checkpoint();
         progress();
@@ -209,7 +245,10 @@ public:
       particles_per_process_[static_cast<std::size_t>(comm.rank())] = solver_.particles().size();
       comm.sum(particles_per_process_);
     }
-    if (root_) write_run_json(s);
+    if (root_) {
+      s.energy = energy_summary(s.fluid_particles);
+      write_run_json(s);
+    }
     return s;
   }
 
@@ -231,9 +270,13 @@ private:
     // parallel: every process takes part in the global values, the root writes them.
     if (probe_.due(t)) {
       if (!probe_points_.empty()) {
+        const std::vector<double> at_points = parallel::probe_values(solver_, v, probe_points_);
         std::vector<double> row{t};
-        for (double x : parallel::probe_values(solver_, v, probe_points_))
-          row.push_back(x);
+        for (std::size_t k = 0; k < probes_.size(); ++k) {
+          const double p = probe_reading(probes_[k], at_points);
+          row.push_back(p);
+          if (probes_[k].filter) row.push_back(probes_[k].filter->add(t, p));
+        }
         if (probes_csv_) probes_csv_->append(row);
       }
       ++probe_.next;
@@ -252,15 +295,64 @@ private:
       const Diagnostics d = parallel::global_diagnostics(solver_);
       const double crossings =
           static_cast<double>(parallel::Communicator::world().sum(solver_.wall_crossings()));
+      // The energy budget (probes/energy_budget.hpp): E - E(0) = W_walls - D_damping + R.
+      const double change = d.total() - energy0_;
+      const double safeguard = solver_.safeguard_work();
+      const double work = (energy_meter_ ? energy_meter_->wall_work() : 0.0) + safeguard;
+      const double damped = energy_meter_ ? energy_meter_->damping_removed() : 0.0;
       if (diag_csv_)
         diag_csv_->append({t, static_cast<double>(solver_.step_count()), solver_.last_dt(),
                            d.kinetic, d.potential, d.elastic, d.total(), d.mass,
-                           d.max_density_error, d.max_speed, crossings});
+                           d.max_density_error, d.max_speed, crossings, change, work, safeguard,
+                           damped, change - work + damped});
       ++diag_.next;
     }
     if (force_.due(t)) {
       if (force_meter_) sample_wall_forces(t, v);
       ++force_.next;
+    }
+  }
+
+  /// A probe of the case: its sample points (one for a point probe, the sensing area's otherwise:
+  /// probes/pressure_probe.hpp) appended to probe_points_, and its filter.
+  void add_probe(const ProbeSpec& p) {
+    Probe probe;
+    probe.first = probe_points_.size();
+    Vec<D> normal = Vec<D>::zero();
+    if (p.diameter > 0.0) { // the case reader has checked that the probe is on a wall
+      const auto wall = case_detail::probe_wall(c_, p, nullptr);
+      if (!wall) throw std::invalid_argument("probe '" + p.name + "' is on no wall");
+      normal = to_vec<D>(c_.walls[*wall].normal);
+      normal *= 1.0 / norm(normal);
+    }
+    const SensorSamples<D> s =
+        sensor_samples<D>(to_vec<D>(p.point), normal, p.diameter, c_.simulation.dx);
+    probe_points_.insert(probe_points_.end(), s.points.begin(), s.points.end());
+    probe.weights = s.weights;
+    if (p.filter_ms > 0.0) probe.filter.emplace(1e-3 * p.filter_ms);
+    probes_.push_back(std::move(probe));
+  }
+
+  /// The probe's reading from the pressures at every sample point: the point's value, or the
+  /// weighted mean over its sensing area (summed in sample order: the same on any process count).
+  static double probe_reading(const auto& probe, const std::vector<double>& at_points) {
+    if (probe.weights.size() == 1) return at_points[probe.first];
+    double sum = 0.0;
+    for (std::size_t k = 0; k < probe.weights.size(); ++k)
+      sum += probe.weights[k] * at_points[probe.first + k];
+    return sum;
+  }
+
+  /// A restart: the filters' windows refilled from the raw columns of the restored probes.csv
+  /// (the same samples, read back exactly: the filtered column continues bit for bit).
+  void refill_probe_filters() {
+    const auto rows = csv_rows(probes_csv_->text(), probes_csv_->columns().size());
+    for (const auto& row : rows) {
+      std::size_t col = 1;
+      for (auto& probe : probes_) {
+        if (probe.filter) probe.filter->add(row[0], row[col]);
+        col += probe.filter ? 2 : 1;
+      }
     }
   }
 
@@ -289,13 +381,81 @@ private:
         impulse[k / D][static_cast<int>(k % D)] = restart_impulse_[k];
       force_meter_->set_impulse(std::move(impulse));
     }
+  }
+
+  /// The energy budget's meter (probes/energy_budget.hpp), where something can put energy in or
+  /// take it out: a moving wall, a damping zone. Without either its integrals are exactly 0.
+  void start_energy_meter() {
+    if (!restart_) energy0_ = parallel::global_diagnostics(solver_).total(); // every process
+    moving_walls_ = moving_walls(solver_.walls());
+    if (moving_walls_ == 0 && c_.dampings.empty()) return;
+    energy_meter_.emplace(solver_.stages());
+    energy_meter_->restore(restart_energy_[0], restart_energy_[1]);
+  }
+
+  /// After the rates of every Runge-Kutta stage: the wall force meter and the energy meter.
+  void install_stage_observer() {
+    if (!force_meter_ && !energy_meter_) return;
     solver_.set_stage_observer([this](std::size_t s, const NeighborView<D>& v) {
-      force_meter_->observe(s, v, solver_.ghosts(), solver_.walls(), solver_.kernel(),
-                            solver_.gravity(), solver_.fluid_rates_options());
-      // parallel: the forces on all processes' particles: the impulse is global, the same on
-      // every process (a checkpoint stores it as it is).
-      parallel::sum_over_processes(parallel::Communicator::world(), force_meter_->stage_force(s));
+      const auto& comm = parallel::Communicator::world();
+      if (force_meter_) {
+        force_meter_->observe(s, v, solver_.ghosts(), solver_.walls(), solver_.kernel(),
+                              solver_.gravity(), solver_.fluid_rates_options());
+        // parallel: the forces on all processes' particles: the impulse is global, the same on
+        // every process (a checkpoint stores it as it is).
+        parallel::sum_over_processes(comm, force_meter_->stage_force(s));
+      }
+      if (energy_meter_) {
+        EnergyBudgetMeter::Power& p = energy_meter_->stage(s);
+        p.walls = 0.0;
+        if (moving_walls_ != 0) { // the moving walls' ghosts only, at the stage's time
+          wall_forces(v, solver_.ghosts(), solver_.walls(), solver_.kernel(), solver_.gravity(),
+                      solver_.fluid_rates_options(), energy_force_, moving_walls_);
+          p.walls = wall_power(energy_force_, solver_.wall_states(solver_.rates_time()));
+        }
+        p.forcing = solver_.forcing_power();
+        // parallel: the powers of all processes: the integrals are global (as the impulse).
+        double both[2] = {p.walls, p.forcing};
+        if (comm.size() > 1) comm.sum(both);
+        p.walls = both[0];
+        p.forcing = both[1];
+      }
     });
+  }
+
+  /// The energy check of the whole diagnostics series (the rows restored from a checkpoint
+  /// included): probes/energy_budget.hpp's EnergyCheck on the columns of diagnostics.csv.
+  RunSummary::Energy energy_summary(std::size_t particles) const {
+    RunSummary::Energy e;
+    if (!diag_csv_) return e;
+    const std::string& text = diag_csv_->text();
+    const std::vector<std::string>& cols = diag_csv_->columns();
+    const auto column = [&](const char* name) {
+      return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+    };
+    const std::size_t k_t = column("time"), k_kin = column("kinetic"), k_pot = column("potential"),
+                      k_el = column("elastic"), k_w = column("wall_work"),
+                      k_d = column("damping_removed"), k_r = column("scheme_change"),
+                      k_e = column("energy_change");
+    const std::vector<std::vector<double>> table = csv_rows(text, cols.size());
+    if (table.empty()) return e;
+    std::vector<EnergyCheck::Row> rows;
+    for (const auto& v : table)
+      rows.push_back({v[k_t], v[k_kin], v[k_pot], v[k_el], v[k_w], v[k_d], v[k_r]});
+    const std::vector<double>& last = table.back();
+    const EnergyCheck check = check_energy(rows, particles);
+    e.available = true;
+    e.energy_change = last[k_e];
+    e.wall_work = last[k_w];
+    e.damping_removed = last[k_d];
+    e.scheme_change = last[k_r];
+    e.scheme_change_max = check.scheme_change_max;
+    e.scheme_change_max_time = check.time_of_max;
+    e.scheme_change_min = check.scheme_change_min;
+    e.energy_scale = check.energy_scale;
+    e.allowance = check.allowance();
+    e.creates_energy = !check.ok();
+    return e;
   }
 
   void sample_wall_forces(double t, const NeighborView<D>& v) {
@@ -445,6 +605,13 @@ private:
           flat.push_back(f[k]);
       w.put("run.wall_impulse", std::span<const double>(flat));
     }
+    {
+      // The energy budget: E(0) and the integrals of the wall work and the damping (global: the
+      // same on every process); the safeguard's work is the solver's.
+      const double energy[3] = {energy0_, energy_meter_ ? energy_meter_->wall_work() : 0.0,
+                                energy_meter_ ? energy_meter_->damping_removed() : 0.0};
+      w.put("run.energy", std::span<const double>(energy));
+    }
     w.put("run.wall_seconds", wall_seconds());
     std::vector<double> times;
     std::string files;
@@ -517,6 +684,18 @@ private:
                                   r.u64_scalar("run.next_gauge"),
                                   r.u64_scalar("run.next_diagnostics")};
     const double wall = r.f64_scalar("run.wall_seconds");
+    // A checkpoint written before the energy budget of diagnostics.csv has neither E(0) nor the
+    // integrals: its continuation could not account for the energy.
+    if (!r.has("run.energy"))
+      r.fail(Kind::incompatible,
+             "written by a houle without the energy budget of diagnostics.csv (no record "
+             "'run.energy'): finish that run with the houle that wrote it, or start this one "
+             "from t = 0");
+    const std::vector<double> energy = r.f64("run.energy");
+    if (energy.size() != 3)
+      r.fail(Kind::damaged, fmt::format("record 'run.energy' has {} values, expected 3 (E(0), "
+                                        "wall work, damping removed)",
+                                        energy.size()));
     restart_pvd_times_ = r.f64("pvd.times");
     restart_pvd_files_ = r.text("pvd.files");
     restore_solver<D>(r, solver_);
@@ -526,6 +705,8 @@ private:
     diag_.next = next[3];
     force_.next = r.u64_scalar("run.next_force");
     if (c_.output.forces) restart_impulse_ = r.f64("run.wall_impulse");
+    energy0_ = energy[0];
+    restart_energy_ = {energy[1], energy[2]};
     wall_before_ = wall;
     if (checkpoint_.interval > 0)
       checkpoint_.next = next_index(checkpoint_.interval, solver_.time());
@@ -589,6 +770,20 @@ private:
       per_wall[solver_.walls()[k].name] = crossings_per_wall_[k];
     j["wall_crossings"] = {
         {"total", s.wall_crossings}, {"max_penetration", max_penetration_}, {"per_wall", per_wall}};
+    if (s.energy.available) { // docs/running.md, "Energy budget"
+      const RunSummary::Energy& e = s.energy;
+      j["energy"] = {{"initial", energy0_},
+                     {"change", e.energy_change},
+                     {"wall_work", e.wall_work},
+                     {"damping_removed", e.damping_removed},
+                     {"scheme_change", e.scheme_change},
+                     {"scheme_change_max", e.scheme_change_max},
+                     {"scheme_change_max_time", e.scheme_change_max_time},
+                     {"scheme_change_min", e.scheme_change_min},
+                     {"energy_scale", e.energy_scale},
+                     {"allowance", e.allowance},
+                     {"creates_energy", e.creates_energy}};
+    }
     j["status"] = s.interrupted ? "interrupted" : "done";
     j["checkpoint"] = last_checkpoint_.string();
     j["threads"] = s.threads;
@@ -641,6 +836,11 @@ private:
   std::optional<PvdSeries> pvd_;
   std::optional<CsvSeries> probes_csv_, gauges_csv_, diag_csv_, forces_csv_;
   std::optional<WallForceMeter<D>> force_meter_;
+  std::optional<EnergyBudgetMeter> energy_meter_;
+  std::uint64_t moving_walls_ = 0;               ///< bit w: wall w moves
+  std::vector<Vec<D>> energy_force_;             ///< the moving walls' forces at a stage
+  double energy0_ = 0.0;                         ///< E(0), global
+  std::array<double, 2> restart_energy_{{0, 0}}; ///< wall work, damping removed of the restart
   std::vector<Vec<D>> force_now_;
   std::vector<double> restart_impulse_;     ///< the wall impulse of the restart checkpoint
   std::vector<CsvSeries*> series_;          ///< every open series, for flushes and checkpoints
@@ -655,7 +855,13 @@ private:
   double z_lo_ = 0.0, z_hi_ = 0.0;
   // parallel (src/parallel/global_series.hpp)
   bool root_ = parallel::Communicator::world().is_root();
-  std::vector<Vec<D>> probe_points_;
+  std::vector<Vec<D>> probe_points_; ///< the sample points of every probe, probe after probe
+  struct Probe {
+    std::size_t first = 0;       ///< its first point in probe_points_
+    std::vector<double> weights; ///< of its points (1 for a point probe)
+    std::optional<MovingAverage> filter;
+  };
+  std::vector<Probe> probes_;
   std::vector<std::vector<double>> gauge_positions_;
   NeighborView<D> gauge_view_;
   double cpu_seconds_ = 0.0;
