@@ -59,8 +59,12 @@ struct PairShare {
 /// max and min of two values, as std::max / std::min give them (a when neither is larger), but by
 /// value: std::max returns a reference, and a reference to one of two struct members keeps GCC
 /// from turning the choice into a vector select (the pair loop then does not vectorise).
-inline double max_of(double a, double b) { return a < b ? b : a; }
-inline double min_of(double a, double b) { return b < a ? b : a; }
+inline double max_of(double a, double b) {
+  return a < b ? b : a;
+}
+inline double min_of(double a, double b) {
+  return b < a ? b : a;
+}
 
 /// What a term is built from.
 template <int D> struct TermSetup {
