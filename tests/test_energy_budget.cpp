@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "boundary/ghosts.hpp"
+#include "csv_table.hpp"
 #include "probes/energy_budget.hpp"
 #include "shipped_case.hpp"
 #include "sim/runner.hpp"
@@ -28,38 +29,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::vector<double> column(const std::string& name) const {
-    std::size_t j = 0;
-    while (j < header.size() && header[j] != name)
-      ++j;
-    EXPECT_LT(j, header.size()) << "no column " << name;
-    std::vector<double> out;
-    for (const auto& r : rows)
-      out.push_back(r.at(j));
-    return out;
-  }
-};
-
-Csv read_csv(const fs::path& p) {
-  std::ifstream in(p);
-  Csv c;
-  std::string line;
-  std::getline(in, line);
-  std::istringstream h(line);
-  for (std::string f; std::getline(h, f, ',');)
-    c.header.push_back(f);
-  while (std::getline(in, line)) {
-    std::istringstream r(line);
-    std::vector<double> row;
-    for (std::string f; std::getline(r, f, ',');)
-      row.push_back(std::stod(f));
-    c.rows.push_back(row);
-  }
-  return c;
-}
+using test::Csv;
+using test::read_csv;
 
 RunSummary run(const CaseConfig& c, const fs::path& out) {
   RunOptions o;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_table.hpp"
 #include "io/case_file.hpp"
 #include "probes/pressure_probe.hpp"
 #include "probes/probe_filter.hpp"
@@ -206,38 +207,8 @@ TEST(ProbeFilter, ConstantPassesAndTheCutoffIsMinus3dB) {
   }
 }
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::vector<double> column(const std::string& name) const {
-    std::size_t j = 0;
-    while (j < header.size() && header[j] != name)
-      ++j;
-    EXPECT_LT(j, header.size()) << "no column " << name;
-    std::vector<double> out;
-    for (const auto& r : rows)
-      out.push_back(r.at(j));
-    return out;
-  }
-};
-
-Csv read_csv(const fs::path& p) {
-  std::ifstream in(p);
-  Csv c;
-  std::string line;
-  std::getline(in, line);
-  std::istringstream h(line);
-  for (std::string f; std::getline(h, f, ',');)
-    c.header.push_back(f);
-  while (std::getline(in, line)) {
-    std::istringstream r(line);
-    std::vector<double> row;
-    for (std::string f; std::getline(r, f, ',');)
-      row.push_back(std::stod(f));
-    c.rows.push_back(row);
-  }
-  return c;
-}
+using test::Csv;
+using test::read_csv;
 
 // probes.csv of a still tank with a point probe, the same point with diameter = 0, a 20 mm sensor
 // with a 1 ms filter (probes every 0.25 ms, the step held to it: 4 samples a window): the columns

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_table.hpp"
 #include "shipped_case.hpp"
 #include "sim/runner.hpp"
 #include "waves/wave_analysis.hpp"
@@ -21,37 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-  std::vector<double> column(const std::string& name) const {
-    std::size_t j = 0;
-    while (j < header.size() && header[j] != name)
-      ++j;
-    std::vector<double> out;
-    for (const auto& r : rows)
-      out.push_back(r.at(j));
-    return out;
-  }
-};
-
-Csv read_csv(const fs::path& p) {
-  std::ifstream in(p);
-  Csv c;
-  std::string line;
-  std::getline(in, line);
-  std::istringstream h(line);
-  for (std::string f; std::getline(h, f, ',');)
-    c.header.push_back(f);
-  while (std::getline(in, line)) {
-    std::istringstream r(line);
-    std::vector<double> row;
-    for (std::string f; std::getline(r, f, ',');)
-      row.push_back(std::stod(f));
-    c.rows.push_back(row);
-  }
-  return c;
-}
+using test::Csv;
+using test::read_csv;
 
 TEST(WaveFlume, FirstGaugeSeesWavesOfThePaddlePeriod) {
   const double T = 1.0 / 1.5, a = 0.02, h = 0.305;
