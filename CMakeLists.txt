@@ -30,6 +30,10 @@ find_package(nlohmann_json REQUIRED)
 # cairo (Debian libcairo2-dev) draws the frames of `houle render`.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# CGAL (Debian libcgal-dev, header-only) answers the geometry queries of the solids
+# (src/boundary/solid.cpp, its only user): point in polygon or closed mesh, nearest surface point.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)
 # MPI (docs/cluster.md): optional; without it houle runs on one process, the same code path.
 # MPI found or said loudly: without it the MPI tests (label mpi) are not built. Where MPI must be
 # there (CI, HOULE_REQUIRE_MPI=ON or the environment variable of that name set), its absence is an
@@ -72,6 +76,7 @@ target_include_directories(houle_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINA
 target_compile_options(houle_lib PRIVATE ${HOULE_WARNINGS})
 target_link_libraries(houle_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt
   nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+target_link_libraries(houle_lib PRIVATE CGAL::CGAL)
 if(MPI_CXX_FOUND)
   target_link_libraries(houle_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(houle_lib PRIVATE HOULE_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

@@ -21,7 +21,7 @@ set(houle_test_categories
   "^(PressureProbe|ProbeFilter)\\." theory
   "^ProbeKeys\\." interface
   # Theory: analytic solutions, published values, properties of an operator.
-  "^(Kernel|SphOperatorsTest|TaitEosTest|Wave(Dispersion|Piston|Stokes|Analysis|Flume)|Solitary|Piston|SmoothRamp|TimeSeriesMotion\\.(Passes|Interpolates))" theory
+  "^(Kernel|SolidTest|SphOperatorsTest|TaitEosTest|Wave(Dispersion|Piston|Stokes|Analysis|Flume)|Solitary|Piston|SmoothRamp|TimeSeriesMotion\\.(Passes|Interpolates))" theory
   "^(HydrostaticTank|StandingWave|DamBreak|Foreshore|ShakenTank|ReflectionAnalysis|FlumeAnalysis|RusanovTest|FluxReconstructionTest|DeltaSphTest|RiemannTest|ParticleShiftTest|WallParticlesTest|GhostTest|GhostWallMotionTest|DampingZone|WallForce|SurfaceGauge(Test)?|TimeStep(Test)?|IntegratorOrder(Test)?)[./]" theory
   # Interface.
   "^(CaseFile|CaseFileRegressions|CheckpointFile|CheckpointStore|Crc32|Cli|CliRestart|CliRunFolder|CliSolitary|CsvSeries|DampingKeys|WaveMakerKeys|TimeSeriesMotion|Pvtu|PvdReader|PvdSeries|VtuReader|VtuWriter|ColourMap|RenderFrame|RenderSeries|RenderCli|WallLines|SnapshotSchedule)[./]" interface

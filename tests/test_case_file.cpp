@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "core/fluid_lattice.hpp"
@@ -501,6 +502,94 @@ TEST(CaseFile, RoundTripThroughToToml) {
   // A 3D case and a polygon too.
   const CaseConfig t = parse_case(still_tank_3d, "tank.toml");
   EXPECT_EQ(parse_case(to_toml(t), "used.toml").gauges[0].position, t.gauges[0].position);
+}
+
+// [[solid]] (docs/geometry.md): a good one read with its defaults, and each class of error named
+// at its table or key.
+const std::string with_solid = dam_break + R"(
+[[solid]]
+name = "step"
+type = "polygon"
+vertices = [[0.9, 0.0], [1.1, 0.0], [1.1, 0.05], [0.9, 0.05]]
+)";
+
+TEST(CaseFile, SolidIsReadWithItsDefaults) {
+  const CaseConfig c = parse_case(with_solid, "case.toml", {"scheme.wall_model=\"particles\""});
+  ASSERT_EQ(c.solids.size(), 1U);
+  EXPECT_EQ(c.solids[0].name, "step");
+  EXPECT_EQ(c.solids[0].type, "polygon");
+  EXPECT_EQ(c.solids[0].vertices.size(), 4U);
+  EXPECT_DOUBLE_EQ(c.solids[0].scale, 1.0);
+  EXPECT_EQ(c.solids[0].line, line_of(with_solid, "[[solid]]"));
+  const CaseConfig box = parse_case(dam_break + "[[solid]]\nmin = [0.9, 0.0]\nmax = [1.0, 0.1]\n",
+                                    "case.toml", {"scheme.wall_model=\"particles\""});
+  EXPECT_EQ(box.solids[0].name, "solid0");
+  EXPECT_EQ(box.solids[0].type, "box");
+}
+
+TEST(CaseFile, SolidErrorsNameTheTableAndKey) {
+  const std::vector<std::string> particles{"scheme.wall_model=\"particles\""};
+  const auto expect = [&](const std::string& text, const std::string& needle,
+                          const std::vector<std::string>& fragments,
+                          const std::vector<std::string>& overrides) {
+    expect_message(error_of(text, overrides), line_of(text, needle), fragments);
+  };
+  // The mirror ghosts know only planes.
+  expect(with_solid, "[[solid]]", {"[[solid]] #0", "wall_model = \"particles\""}, {});
+  // A polygon that crosses itself.
+  const std::string bow = with(with_solid, "[[0.9, 0.0], [1.1, 0.0], [1.1, 0.05], [0.9, 0.05]]",
+                               "[[0.9, 0.0], [1.1, 0.05], [1.1, 0.0], [0.9, 0.05]]");
+  expect(bow, "vertices =", {"[[solid]] #0 vertices", "not simple", "edge 1", "meets edge 3"},
+         particles);
+  // Fluid inside the solid.
+  const std::string buried = with(with_solid, "[0.9, 0.0], [1.1, 0.0], [1.1, 0.05], [0.9, 0.05]",
+                                  "[0.5, 0.0], [1.1, 0.0], [1.1, 0.05], [0.5, 0.05]");
+  expect(buried, "[[fluid]]", {"[[fluid]] #0", "lies inside [[solid]] 'step'"}, particles);
+  // A key the type does not take; a type of the other dimension.
+  const std::string extra =
+      with(with_solid, "type = \"polygon\"", "type = \"polygon\"\nmin = [0.0, 0.0]");
+  expect_message(error_of(extra, particles), nth_line_of(extra, "min =", 2),
+                 {"[[solid]] #0 min", "does not take this key", "it takes vertices"});
+  const std::string stl = dam_break + "[[solid]]\ntype = \"stl\"\nfile = \"x.stl\"\n";
+  expect(stl, "type = \"stl\"", {"[[solid]] #0 type", "3D solid"}, particles);
+  // A name a wall has already.
+  const std::string clash = with(with_solid, "name = \"step\"", "name = \"right\"");
+  expect_message(error_of(clash, particles), nth_line_of(clash, "name = \"right\"", 2),
+                 {"[[solid]] #0 name", "[[wall]] 'right'", "must differ"});
+}
+
+TEST(CaseFile, StlSolidThatIsMissingOrOpenIsRefusedNamingTheFile) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("houle_stl_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  // Three faces of a tetrahedron: an open surface.
+  std::ofstream(dir / "open.stl") << "solid s\n"
+                                     "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                     "vertex 0 1 0\nendloop\nendfacet\n"
+                                     "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                                     "vertex 0 0 1\nendloop\nendfacet\n"
+                                     "facet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\n"
+                                     "vertex 0 0 1\nendloop\nendfacet\nendsolid s\n";
+  const std::string text = std::string(still_tank_3d) +
+                           "\n[[solid]]\ntype = \"stl\"\nfile = \"open.stl\"\nscale = 0.01\n";
+  const std::string source = (dir / "case.toml").string();
+  const auto message = [&](const std::string& t) {
+    try {
+      parse_case(t, source, {"scheme.wall_model=\"particles\""});
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "no error";
+    return std::string();
+  };
+  const std::string open = message(text);
+  EXPECT_NE(open.find("file = "), std::string::npos) << open;
+  EXPECT_NE(open.find("open.stl"), std::string::npos) << open;
+  EXPECT_NE(open.find("not closed"), std::string::npos) << open;
+  EXPECT_NE(open.find("triangle"), std::string::npos) << open;
+  const std::string missing = message(with(text, "open.stl", "none.stl"));
+  EXPECT_NE(missing.find("none.stl' does not exist"), std::string::npos) << missing;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CaseFile, LoadCaseFromFile) {

@@ -89,7 +89,7 @@ TEST_P(ShippedCase, RunsAFewStepsAndWritesItsOutputs) {
 INSTANTIATE_TEST_SUITE_P(Cli, ShippedCase,
                          ::testing::Values("hydrostatic_tank_2d", "dam_break_2d", "dam_break_3d",
                                            "wave_flume_2d", "solitary_wall_2d", "focused_wall_2d",
-                                           "triangular_jet_2d"));
+                                           "triangular_jet_2d", "dam_break_obstacle_2d"));
 
 TEST(Cli, BadInputExitsWithTwoAndNamesTheKey) {
   const fs::path dir = temp_dir("bad");
@@ -105,6 +105,30 @@ TEST(Cli, BadInputExitsWithTwoAndNamesTheKey) {
                        " --set simulation.t_ned=1");
   EXPECT_EQ(u.code, 2);
   EXPECT_NE(u.output.find("t_ned"), std::string::npos) << u.output;
+}
+
+// A geometry that cannot be a solid is bad input like any other: exit 2, the file and line named,
+// nothing written (docs/geometry.md lists the classes; CaseFile.Solid* checks each message).
+TEST(Cli, BadSolidExitsWithTwoAndWritesNothing) {
+  const fs::path dir = temp_dir("bad_solid");
+  const std::string base = "[simulation]\ndimension = 2\ndx = 0.01\nt_end = 0.01\n"
+                           "[scheme]\nwall_model = \"particles\"\n"
+                           "[[fluid]]\nmin = [0, 0]\nmax = [0.5, 0.3]\n"
+                           "[[wall]]\npoint = [0, 0]\nnormal = [0, 1]\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"[[solid]]\ntype = \"polygon\"\nvertices = [[0.6, 0], [0.8, 0.1], [0.8, 0], [0.6, 0.1]]\n",
+       "not simple"},
+      {"[[solid]]\nmin = [0.4, 0.0]\nmax = [0.6, 0.1]\n", "lies inside [[solid]]"},
+      {"[[solid]]\ntype = \"stl\"\nfile = \"a.stl\"\n", "3D solid"}};
+  for (const auto& [solid, why] : bad) {
+    const fs::path f = dir / "solid.toml";
+    std::ofstream(f) << base << solid;
+    const Result r = run("run " + f.string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("solid.toml:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << "bad input must write nothing";
+  }
 }
 
 // --threads takes 1 to 4 per core (at least 64): 0 and negative counts, which OpenMP would read as

@@ -132,6 +132,140 @@ TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithWallParticles) {
   check_impulse_equals_momentum_change<TypeParam::value>(WallModel::particles);
 }
 
+// The same identity with a solid (docs/geometry.md) in place of the side wall: a box standing on
+// the bottom, its face at x = x_w, 0.2 m high (across the whole block in 3D). The box's force is
+// that of its wall particles, so the fluid momentum changes by the bottom's and the box's
+// impulses and the safeguard's kicks, to round-off; and the box stops a good part of the block.
+TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithASolid) {
+  constexpr int D = TypeParam::value;
+  const double c0 = 20.0, v0 = 1.0;
+  std::array<int, D> n;
+  n.fill(D == 2 ? 16 : 8);
+  auto p = houle_test::make_block<D>(n, kDx, kRho0);
+  const double x_w = n[0] * kDx;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vel[i][0] = v0;
+    p.vel[i][D - 1] = -0.5 * v0;
+  }
+  std::vector<Wall<D>> walls{fixed_wall<D>("bottom", D - 1, 0.0, 1.0)};
+  Vec<D> lo = houle_test::filled<D>(-0.1), hi = houle_test::filled<D>(0.2);
+  lo[0] = x_w;
+  hi[0] = x_w + 0.1;
+  lo[D - 1] = 0.0;
+  Wall<D> box;
+  box.name = "box";
+  box.point0 = lo;
+  box.solid = std::make_shared<const Solid<D>>(
+      box_solid<D>(lo, hi).wetted({{Vec<D>::zero(), Vec<D>::unit(D - 1)}}));
+  walls.push_back(box);
+  const double extent = D == 2 ? 1.0 : 0.3;
+  Solver<D> solver(p, walls, Vec<D>::zero(), options<D>(c0, WallModel::particles),
+                   houle_test::filled<D>(-extent), houle_test::filled<D>(extent));
+  WallForceMeter<D> meter(solver.walls().size(), solver.stages());
+  solver.set_stage_observer([&](std::size_t s, const NeighborView<D>& v) {
+    meter.observe(s, v, solver.ghosts(), solver.walls(), solver.kernel(), solver.gravity(),
+                  solver.fluid_rates_options());
+  });
+  const Vec<D> p0 = momentum(solver.particles());
+  for (int s = 0; s < (D == 2 ? 200 : 80); ++s) {
+    solver.step(std::numeric_limits<double>::max());
+    meter.end_step(solver.last_dt());
+  }
+  const Vec<D> dp = momentum(solver.particles()) - p0;
+  const auto& kick = solver.safeguard_impulse();
+  const Vec<D> impulse = meter.impulse()[0] + meter.impulse()[1] + kick[0] + kick[1];
+  EXPECT_GT(-(meter.impulse()[1][0] + kick[1][0]), 0.05 * p0[0]);
+  for (int k = 0; k < D; ++k)
+    EXPECT_NEAR(dp[k], impulse[k], 1e-9 * norm(impulse)) << "axis " << k;
+  for (const Vec<D>& x : solver.particles().pos)
+    EXPECT_FALSE(solver.walls()[1].solid->contains(x));
+}
+
+// A moving solid: a box 0.04 m across, submerged in water at rest in a closed tank (no gravity),
+// swung along x by a sinusoidal motion (amplitude 1 cm, period 0.2 s, a one-period ramp) for 300
+// steps (100 in 3D). Its wall particles move with it at its velocity; the fluid's momentum changes
+// by the impulses of the walls and the box and the safeguard's kicks, to round-off, and the box
+// gives most of it. In 2D (long enough for the sound to cross the tank several times) the water's
+// momentum is that of incompressible water in a closed tank, -rho V_box u_box, within 5 % on
+// average. The mass of the fluid is that of its particles, which none loses.
+TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithAMovingSolid) {
+  constexpr int D = TypeParam::value;
+  std::array<int, D> n;
+  n.fill(D == 2 ? 16 : 10);
+  const double side = n[0] * kDx;
+  auto block = houle_test::make_block<D>(n, kDx, kRho0);
+  Vec<D> lo = houle_test::filled<D>(0.5 * side - 0.02),
+         hi = houle_test::filled<D>(0.5 * side + 0.02);
+  const Solid<D> cube = box_solid<D>(lo, hi);
+  ParticleSet<D> p;
+  for (std::size_t i = 0; i < block.size(); ++i)
+    if (!cube.contains(block.pos[i]))
+      p.push_back(block.pos[i], block.vel[i], block.rho[i], block.mass[i]);
+  double mass0 = 0.0;
+  for (double m : p.mass)
+    mass0 += m;
+  std::vector<Wall<D>> walls;
+  for (int k = 0; k < D; ++k) {
+    walls.push_back(fixed_wall<D>("low", k, 0.0, 1.0));
+    walls.push_back(fixed_wall<D>("high", k, side, -1.0));
+  }
+  Wall<D> box;
+  box.name = "box";
+  box.point0 = lo;
+  box.direction = Vec<D>::unit(0);
+  box.motion = std::make_shared<SinusoidalMotion>(0.01, 0.2, 1.0);
+  box.solid = std::make_shared<const Solid<D>>(cube);
+  walls.push_back(box);
+  Solver<D> solver(p, walls, Vec<D>::zero(), options<D>(20.0, WallModel::particles),
+                   houle_test::filled<D>(-0.5), houle_test::filled<D>(0.5));
+  const std::size_t b = walls.size() - 1;
+  WallForceMeter<D> meter(solver.walls().size(), solver.stages());
+  solver.set_stage_observer([&](std::size_t s, const NeighborView<D>& v) {
+    meter.observe(s, v, solver.ghosts(), solver.walls(), solver.kernel(), solver.gravity(),
+                  solver.fluid_rates_options());
+  });
+  const Vec<D> p0 = momentum(solver.particles());
+  double ratio_sum = 0.0;
+  int ratios = 0;
+  for (int s = 0; s < (D == 2 ? 300 : 100); ++s) {
+    solver.step(std::numeric_limits<double>::max());
+    meter.end_step(solver.last_dt());
+    // A closed tank full of water: the water's momentum is -rho V u_box once the sound has
+    // crossed the tank a few times (c0 = 20 m/s, 0.16 m: 8 ms).
+    if (D == 2 && s % 10 == 9 && solver.time() >= 0.03) {
+      ratio_sum += (momentum(solver.particles()) - p0)[0] /
+                   (-kRho0 * cube.measure() * solver.walls()[b].at(solver.time()).velocity[0]);
+      ++ratios;
+    }
+  }
+  const Vec<D> dp = momentum(solver.particles()) - p0;
+  const auto& kick = solver.safeguard_impulse();
+  Vec<D> impulse = Vec<D>::zero();
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    impulse += meter.impulse()[w] + kick[w];
+  const double u_box = solver.walls()[b].at(solver.time()).velocity[0];
+  const double expected = -kRho0 * cube.measure() * u_box;
+  std::printf("[ measured ] moving box: fluid momentum change %.3e N s, box impulse %.3e N s, "
+              "t = %.3f s, box velocity %.3e m/s, P_x / (-rho V u_box) = %.4f\n",
+              norm(dp), norm(meter.impulse()[b]), solver.time(), u_box, dp[0] / expected);
+  EXPECT_GT(norm(meter.impulse()[b]), 0.5 * norm(dp));
+  if (D == 2) { // measured: 0.984 (0.88 to 1.08 as the sound rings), 0.03 s < t < 0.06 s
+    ASSERT_GT(ratios, 5);
+    std::printf("[ measured ] mean P_x / (-rho V u_box) after 0.03 s: %.4f\n", ratio_sum / ratios);
+    EXPECT_NEAR(ratio_sum / ratios, 1.0, 0.05);
+  }
+  EXPECT_GT(norm(dp), 0.0);
+  for (int k = 0; k < D; ++k)
+    EXPECT_NEAR(dp[k], impulse[k], 1e-9 * norm(impulse)) << "axis " << k;
+  double mass = 0.0;
+  for (double m : solver.particles().mass)
+    mass += m;
+  EXPECT_EQ(mass, mass0);
+  for (const Vec<D>& x : solver.particles().pos)
+    EXPECT_FALSE(
+        solver.walls()[b].solid->contains(x - solver.walls()[b].at(solver.time()).displacement));
+}
+
 // A 2D column of height H = 0.4 m and width W = 0.2 m at rest with its hydrostatic initial
 // density: the side wall carries the integral of the hydrostatic pressure, rho0 g H^2 / 2, and
 // the bottom rho0 g H W, within 3 %: the discretisation error of the SPH pressure gradient next to

@@ -27,6 +27,20 @@ template <int D> CaseEstimate estimate(const CaseConfig& c) {
   e.dimension = D;
   e.fluid_particles = solver.particles().size();
   e.ghost_particles = solver.max_ghosts();
+  e.wall_model = c.scheme.wall_model;
+  std::vector<std::size_t> laid(solver.walls().size(), 0);
+  for (std::uint32_t w : solver.wall_particles().wall)
+    ++laid[w];
+  for (std::size_t w = 0; w < solver.walls().size(); ++w) {
+    const auto& wall = solver.walls()[w];
+    BoundaryInfo b{wall.name, "plane", laid[w], 0, 0.0};
+    if (!wall.is_plane()) {
+      b.shape = c.solids[w - c.walls.size()].type;
+      b.faces = wall.solid->faces();
+      b.measure = wall.solid->measure();
+    }
+    e.boundaries.push_back(b);
+  }
   e.dx = o.dx;
   e.eps = o.eps;
   e.c0 = o.c0;
@@ -57,7 +71,18 @@ CaseEstimate estimate_case(const CaseConfig& c) {
 std::string check_text(const CaseEstimate& e) {
   std::string s = fmt::format("case {}: {}D, valid\n", e.source, e.dimension);
   s += fmt::format("  fluid particles   {}\n", e.fluid_particles);
-  s += fmt::format("  ghost particles   {} (at t = 0)\n", e.ghost_particles);
+  const bool particles = e.wall_model == "particles";
+  s += fmt::format("  {:<18}{} (at t = 0)\n", particles ? "wall particles" : "ghost particles",
+                   e.ghost_particles);
+  for (const BoundaryInfo& b : e.boundaries) {
+    std::string what = b.shape;
+    if (b.shape != "plane")
+      what +=
+          fmt::format(", {} {}, {} {:.6g} m{}", b.faces, e.dimension == 2 ? "edges" : "triangles",
+                      e.dimension == 2 ? "area" : "volume", b.measure, e.dimension);
+    s += fmt::format("    {:<16} {}", b.name, what);
+    s += particles ? fmt::format(": {} wall particles laid\n", b.wall_particles) : "\n";
+  }
   s += fmt::format("  dx = {} m, eps = {:.6g} m, support 3 eps = {:.6g} m\n", e.dx, e.eps,
                    3 * e.eps);
   s += fmt::format("  c0 = {:.4g} m/s, water depth H = {:.4g} m\n", e.c0, e.water_depth);
@@ -71,6 +96,13 @@ std::string check_text(const CaseEstimate& e) {
 }
 
 nlohmann::json check_json(const CaseEstimate& e) {
+  nlohmann::json boundaries = nlohmann::json::array();
+  for (const BoundaryInfo& b : e.boundaries)
+    boundaries.push_back({{"name", b.name},
+                          {"shape", b.shape},
+                          {"wall_particles", b.wall_particles},
+                          {"faces", b.faces},
+                          {"measure", b.measure}});
   return {{"format", 1},
           {"case", e.source},
           {"valid", true},
@@ -88,6 +120,8 @@ nlohmann::json check_json(const CaseEstimate& e) {
           {"t_end", e.t_end},
           {"threads", e.threads},
           {"estimated_seconds", e.estimated_seconds},
+          {"wall_model", e.wall_model},
+          {"boundaries", boundaries},
           {"warnings", e.warnings}};
 }
 

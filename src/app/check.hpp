@@ -10,16 +10,27 @@
 
 namespace houle::app {
 
+/// A wall or solid of the case, as `houle check` lists it.
+struct BoundaryInfo {
+  std::string name;
+  std::string shape;              ///< "plane", "box", "polygon" or "stl"
+  std::size_t wall_particles = 0; ///< laid at t = 0 (wall_model = "particles"; 0 otherwise)
+  std::size_t faces = 0;          ///< a solid's edges (2D) or triangles (3D); 0 for a plane
+  double measure = 0.0;           ///< a solid's area (2D, m^2) or volume (3D, m^3)
+};
+
 /// What `houle check` reports of a valid case.
 struct CaseEstimate {
   std::string source; ///< the case file
   int dimension = 0;  ///< 2 or 3
   std::size_t fluid_particles = 0;
-  std::size_t ghost_particles = 0; ///< at t = 0
-  double dx = 0.0;                 ///< particle spacing (m)
-  double eps = 0.0;                ///< smoothing length (m)
-  double c0 = 0.0;                 ///< numerical speed of sound (m/s)
-  double water_depth = 0.0;        ///< H (m)
+  std::size_t ghost_particles = 0;      ///< at t = 0: mirror ghosts, or the wall particles in use
+  std::string wall_model;               ///< "mirror" or "particles"
+  std::vector<BoundaryInfo> boundaries; ///< the walls, then the solids, in case order
+  double dx = 0.0;                      ///< particle spacing (m)
+  double eps = 0.0;                     ///< smoothing length (m)
+  double c0 = 0.0;                      ///< numerical speed of sound (m/s)
+  double water_depth = 0.0;             ///< H (m)
   double neighbours_per_particle = 0.0;
   double initial_dt = 0.0; ///< s
   double steps = 0.0;      ///< about t_end / initial_dt

@@ -102,7 +102,9 @@ void append_ghosts(const ParticleSet<D>& p, const std::vector<WallState<D>>& wal
     int near[kMaxNear];
     int count = 0;
     for (int w = 0; w < static_cast<int>(walls.size()) && count < kMaxNear; ++w) {
-      if (walls[static_cast<std::size_t>(w)].distance(p.pos[i]) < opt.radius) near[count++] = w;
+      const WallState<D>& ws = walls[static_cast<std::size_t>(w)];
+      // A solid has no mirror: it acts through wall particles only (wall_particles.hpp).
+      if (!ws.solid && ws.distance(p.pos[i]) < opt.radius) near[count++] = w;
     }
     if (count == 0) continue;
     if (count > 1) count = keep_nearer_of_nearly_one_plane(walls, p.pos[i], near, count);
@@ -171,10 +173,18 @@ struct CrossingStats {
   double max_depth = 0.0;
 };
 
-/// Safeguard of scheme.md 3: a particle found behind a wall is mirrored back in front of it, its
-/// normal velocity relative to the wall reversed (if it still points into the wall). Returns the
-/// number of such crossings; `stats`, when given, accumulates them per wall with the deepest one;
-/// `impulse`, when given (one entry per wall), accumulates the momentum m du each wall gave.
+/// Whether x is behind the wall w: behind its plane, or inside its solid.
+template <int D> bool behind_wall(const WallState<D>& w, const Vec<D>& x) {
+  if (!w.solid) return w.distance(x) < 0.0;
+  const Vec<D> y = x - w.displacement;
+  return w.solid->near_box(y, 0.0) && w.solid->contains(y);
+}
+
+/// Safeguard of scheme.md 3: a particle found behind a wall is mirrored back in front of it (out
+/// of a solid: across the nearest point of its wetted surface), its normal velocity relative to
+/// the wall reversed (if it still points into the wall). Returns the number of such crossings;
+/// `stats`, when given, accumulates them per wall with the deepest one; `impulse`, when given
+/// (one entry per wall), accumulates the momentum m du each wall gave.
 template <int D>
 std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>& walls,
                               CrossingStats* stats = nullptr,
@@ -186,19 +196,27 @@ std::size_t reflect_crossings(ParticleSet<D>& p, const std::vector<WallState<D>>
 #pragma omp parallel for schedule(static) reduction(|| : any)
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < walls.size(); ++k)
-      any = any || walls[k].distance(p.pos[i]) < 0.0;
+      any = any || behind_wall(walls[k], p.pos[i]);
   if (!any) return 0;
   std::size_t crossings = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t k = 0; k < walls.size(); ++k) {
       const WallState<D>& w = walls[k];
-      const double d = w.distance(p.pos[i]);
-      if (d >= 0.0) continue;
-      p.pos[i] -= w.normal * (2.0 * d);
-      const double un = dot(p.vel[i] - w.velocity, w.normal);
+      if (!behind_wall(w, p.pos[i])) continue;
+      double d = 0.0;
+      Vec<D> normal = w.normal;
+      if (w.solid) {
+        const SurfacePoint<D> s = w.solid->nearest(p.pos[i] - w.displacement);
+        d = s.distance;
+        normal = s.normal;
+      } else {
+        d = w.distance(p.pos[i]);
+      }
+      p.pos[i] -= normal * (2.0 * d);
+      const double un = dot(p.vel[i] - w.velocity, normal);
       if (un < 0.0) {
-        p.vel[i] -= w.normal * (2.0 * un);
-        if (impulse) (*impulse)[k] -= w.normal * (2.0 * un * p.mass[i]);
+        p.vel[i] -= normal * (2.0 * un);
+        if (impulse) (*impulse)[k] -= normal * (2.0 * un * p.mass[i]);
       }
       ++crossings;
       if (stats) {

@@ -17,7 +17,8 @@
 // to the first of the two in the order "fixed walls, then moving walls, each in case order", so
 // that a corner is filled from one lattice, continued across the other wall's plane. A fixed wall
 // is not cut by the moving ones (the bottom runs on under a piston, whatever its stroke); a
-// moving wall keeps only what is in front of every fixed wall.
+// moving wall keeps only what is in front of every fixed wall. A solid (solid.hpp) is filled from
+// its own lattice, anchored at the corner of its bounding box, near its wetted surface.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -95,6 +96,41 @@ void for_each_layer_point(const Vec<D>& x0, const Vec<D>& n, double dx, double d
   }
 }
 
+/// Lays the particles of the solid of wall w (at t = 0): the points x0 + (k + 1/2) dx (per axis,
+/// x0 the corner of its bounding box) inside it within `depth` of its wetted surface, in front of
+/// every fixed plane (behind one, that plane's own particles are there) and in the box [lo, hi];
+/// their normal is that of the nearest point of the wetted surface.
+template <int D>
+void lay_solid_particles(const std::vector<Wall<D>>& walls, std::size_t w, double dx, double depth,
+                         const Vec<D>& lo, const Vec<D>& hi, WallParticles<D>& out) {
+  const Solid<D>& solid = *walls[w].solid;
+  std::array<long, D> count{};
+  for (int k = 0; k < D; ++k)
+    count[static_cast<std::size_t>(k)] =
+        static_cast<long>(std::ceil((solid.hi()[k] - solid.lo()[k]) / dx - 0.5));
+  std::array<long, D> m{};
+  while (true) {
+    Vec<D> x;
+    bool in_box = true;
+    for (int k = 0; k < D; ++k) {
+      x[k] = solid.lo()[k] + (static_cast<double>(m[static_cast<std::size_t>(k)]) + 0.5) * dx;
+      in_box = in_box && x[k] >= lo[k] && x[k] <= hi[k];
+    }
+    bool keep = in_box && solid.contains(x);
+    for (std::size_t v = 0; v < walls.size() && keep; ++v)
+      keep = !(walls[v].is_plane() && walls[v].motion == nullptr &&
+               walls[v].at(0.0).distance(x) < 0.0);
+    if (keep) {
+      const SurfacePoint<D> s = solid.nearest(x);
+      if (-s.distance < depth) out.push_back(x, s.normal, static_cast<std::uint32_t>(w));
+    }
+    std::size_t a = 0;
+    while (a < static_cast<std::size_t>(D) && ++m[a] >= count[a])
+      m[a++] = 0;
+    if (a == static_cast<std::size_t>(D)) break;
+  }
+}
+
 } // namespace detail
 
 /// The wall particles of the walls at t = 0, `depth` deep (the kernel support), in the domain
@@ -110,12 +146,16 @@ WallParticles<D> lay_wall_particles(const std::vector<Wall<D>>& walls, double dx
   out.volume = std::pow(dx, D);
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const Wall<D>& wall = walls[w];
+    if (!wall.is_plane()) {
+      detail::lay_solid_particles(walls, w, dx, depth, lo, hi, out);
+      continue;
+    }
     const WallState<D> sw = wall.at(0.0);
     detail::for_each_layer_point<D>(sw.point, sw.normal, dx, depth, lo, hi, [&](const Vec<D>& x) {
       for (int k = 0; k < D; ++k)
         if (x[k] < lo[k] || x[k] > hi[k]) return;
       for (std::size_t v = 0; v < walls.size(); ++v) {
-        if (v == w) continue;
+        if (v == w || !walls[v].is_plane()) continue;
         const bool v_moves = walls[v].motion != nullptr;
         // A fixed wall ignores the moving ones; a moving one yields to every fixed one.
         if (v_moves && wall.motion == nullptr) continue;

@@ -39,6 +39,20 @@ struct WallSpec {
   int line = 0; ///< line of the [[wall]] table in the case file, for messages
 };
 
+/// A solid of any shape in the fluid (docs/geometry.md): an obstacle, a breakwater, a slope. It
+/// acts through wall particles (scheme.wall_model = "particles").
+struct SolidSpec {
+  std::string name;
+  std::string type = "box";                  ///< "box" | "polygon" (2D) | "stl" (3D)
+  std::vector<double> min;                   ///< box corner (m)
+  std::vector<double> max;                   ///< box corner (m)
+  std::vector<std::vector<double>> vertices; ///< polygon vertices, in either order (m)
+  std::string file;                          ///< STL file; absolute once read
+  double scale = 1.0;                        ///< STL coordinates times scale, plus offset (m)
+  std::vector<double> offset;                ///< (m); zero by default
+  int line = 0;
+};
+
 struct FluidSpec {
   std::string type = "box";                  ///< "box" | "polygon" (2D only)
   std::vector<double> min;                   ///< box corner (m)
@@ -138,6 +152,7 @@ struct CaseConfig {
   ParallelSpec parallel;
   std::vector<FluidSpec> fluids;
   std::vector<WallSpec> walls;
+  std::vector<SolidSpec> solids;
   std::vector<ProbeSpec> probes;
   std::vector<GaugeSpec> gauges;
   std::vector<DampingSpec> dampings;

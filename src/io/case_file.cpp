@@ -17,6 +17,7 @@
 #include "io/case_format.hpp"
 #include "io/case_geometry.hpp"
 #include "io/case_schema.hpp"
+#include "io/case_solids.hpp"
 #include "waves/piston_wavemaker.hpp"
 #include "waves/time_series_motion.hpp"
 
@@ -174,6 +175,8 @@ private:
   void fill_and_check_motion(std::size_t i);
   [[nodiscard]] std::optional<double> depth_at(const std::vector<double>& point) const;
   void fill_and_check_dampings();
+  void fill_and_check_solids();
+  template <int D> void check_blocks_against_solids() const;
   void fill_names();
   void check_domain();
   void fill_output();
@@ -605,6 +608,12 @@ void CaseReader::read_sections() {
     read_section({"wall.motion", i}, &w.motion);
     w.line = table_line(table_of({"wall", i}));
   }
+  config_.solids.resize(static_cast<std::size_t>(entries("solid")));
+  for (int i = 0; i < entries("solid"); ++i) {
+    auto& s = config_.solids[static_cast<std::size_t>(i)];
+    read_section({"solid", i}, &s);
+    s.line = table_line(table_of({"solid", i}));
+  }
   config_.probes.resize(static_cast<std::size_t>(entries("probe")));
   for (int i = 0; i < entries("probe"); ++i) {
     auto& pr = config_.probes[static_cast<std::size_t>(i)];
@@ -927,6 +936,110 @@ void CaseReader::fill_and_check_motion(std::size_t i) {
   }
 }
 
+void CaseReader::fill_and_check_solids() {
+  for (std::size_t i = 0; i < config_.solids.size(); ++i) {
+    auto& s = config_.solids[i];
+    const Place p{"solid", static_cast<int>(i)};
+    const auto given = [&](const char* key) { return node_of(p, key) != nullptr; };
+    if (config_.scheme.wall_model != "particles") {
+      fail(table_of(p),
+           fmt::format("[[solid]] #{}: a solid acts on the fluid through wall particles; set "
+                       "wall_model = \"particles\" in [scheme] (the mirror ghosts know only "
+                       "planes)",
+                       i));
+    }
+    // The keys each type takes.
+    static const std::map<std::string, std::vector<std::string>> takes = {
+        {"box", {"min", "max"}}, {"polygon", {"vertices"}}, {"stl", {"file", "scale", "offset"}}};
+    for (const char* key : {"min", "max", "vertices", "file", "scale", "offset"}) {
+      const auto& keys = takes.at(s.type);
+      // scale has a literal default, written to used-parameters.toml: checked by value.
+      const bool set = std::string_view(key) == "scale" ? s.scale != 1.0 : given(key);
+      if (set && std::find(keys.begin(), keys.end(), key) == keys.end()) {
+        fail_key(p, key,
+                 fmt::format("a solid of type \"{}\" does not take this key (it takes {})", s.type,
+                             fmt::join(keys, ", ")));
+      }
+    }
+    std::string key = "type";
+    if (s.type == "box") {
+      if (s.min.empty() || s.max.empty()) {
+        fail_key(p, s.min.empty() ? "min" : "max", "required for a box: its two corners");
+      }
+      for (std::size_t a = 0; a < s.min.size(); ++a) {
+        if (!(s.min[a] < s.max[a])) {
+          fail_key(p, "max",
+                   fmt::format("must exceed min = {} in every component (component {})",
+                               format_vector(s.min), a));
+        }
+      }
+    } else if (s.type == "polygon") {
+      if (dim_ != 2) {
+        fail_key(p, "type", "a polygon is a 2D solid; in 3D give a \"box\" or an \"stl\" file");
+      }
+      if (s.vertices.size() < 3) {
+        fail_key(p, "vertices", "a polygon needs at least 3 [x, z] vertices");
+      }
+      key = "vertices";
+    } else {
+      if (dim_ != 3) {
+        fail_key(p, "type",
+                 "an STL surface is a 3D solid; in 2D give a \"box\" or a "
+                 "\"polygon\"");
+      }
+      if (s.file.empty()) {
+        fail_key(p, "file", "required for an stl solid: the STL file (binary or ASCII)");
+      }
+      s.file = std::filesystem::absolute(std::filesystem::path(source_).parent_path() / s.file)
+                   .lexically_normal()
+                   .string();
+      if (s.offset.empty()) {
+        s.offset.assign(3, 0.0);
+      }
+      key = "file";
+    }
+    try {
+      if (dim_ == 2) {
+        (void)make_solid<2>(s);
+      } else {
+        (void)make_solid<3>(s);
+      }
+    } catch (const SolidError& e) {
+      fail_key(p, key, e.what());
+    }
+  }
+}
+
+/// No fluid particle may start inside a solid.
+template <int D> void CaseReader::check_blocks_against_solids() const {
+  const double dx = config_.simulation.dx;
+  for (std::size_t k = 0; k < config_.solids.size(); ++k) {
+    const Solid<D> solid = make_solid<D>(config_.solids[k]);
+    for (std::size_t i = 0; i < config_.fluids.size(); ++i) {
+      const Lattice lattice = make_lattice(config_.fluids[i], dx);
+      std::vector<double> inside;
+      lattice.any_point([&](const std::vector<double>& q) {
+        Vec<D> x;
+        for (int a = 0; a < D; ++a) {
+          x[a] = q[static_cast<std::size_t>(a)];
+        }
+        if (solid.near_box(x, 0.0) && solid.contains(x)) {
+          inside = q;
+          return true;
+        }
+        return false;
+      });
+      if (!inside.empty()) {
+        fail(table_of({"fluid", static_cast<int>(i)}),
+             fmt::format("[[fluid]] #{}: its particle at {} lies inside [[solid]] '{}' (line "
+                         "{}); a block must leave the solids out (several blocks, or a polygon "
+                         "block, around them)",
+                         i, format_vector(inside), config_.solids[k].name, config_.solids[k].line));
+      }
+    }
+  }
+}
+
 void CaseReader::fill_and_check_dampings() {
   const VelocityScales v = velocity_scales(config_);
   for (std::size_t i = 0; i < config_.dampings.size(); ++i) {
@@ -974,6 +1087,22 @@ void CaseReader::fill_names() {
     names.push_back(&w.name);
   }
   check("wall", names);
+  names.clear();
+  for (auto& s : config_.solids) {
+    names.push_back(&s.name);
+  }
+  check("solid", names);
+  // Walls and solids share the columns of forces.csv.
+  for (std::size_t i = 0; i < config_.solids.size(); ++i) {
+    for (const auto& w : config_.walls) {
+      if (w.name == config_.solids[i].name) {
+        fail_key({"solid", static_cast<int>(i)}, "name",
+                 fmt::format("[[wall]] '{}' (line {}) has this name already; walls and solids "
+                             "share the columns of forces.csv, so their names must differ",
+                             w.name, w.line));
+      }
+    }
+  }
   names.clear();
   for (auto& pr : config_.probes) {
     names.push_back(&pr.name);
@@ -1171,6 +1300,12 @@ CaseConfig CaseReader::read(std::string_view text) {
   check_probes();
   check_blocks_against_walls();
   check_blocks_overlap();
+  fill_and_check_solids();
+  if (dim_ == 2) {
+    check_blocks_against_solids<2>();
+  } else {
+    check_blocks_against_solids<3>();
+  }
   fill_and_check_c0();
   return config_;
 }

@@ -123,6 +123,14 @@ std::vector<SectionSpec> make_sections() {
        "focused at one place and time; `time_series` (`file`): a two-column `time, displacement` "
        "file interpolated by a cubic Hermite spline. A key that the chosen type does not use is "
        "an error."},
+      {"solid", true, false,
+       "A solid of any shape standing in the fluid (docs/geometry.md): an obstacle, a step, a "
+       "breakwater, a slope. It is filled once with wall particles on its own lattice (anchored "
+       "at the corner of its bounding box, spacing `dx`) near its surface, and needs "
+       "`scheme.wall_model = \"particles\"`. A box (2D or 3D), a simple polygon in the (x, z) "
+       "plane (2D), or a closed triangulated surface from an STL file (3D). Its faces lying on a "
+       "fixed [[wall]] (an obstacle on the floor) are not wetted. No fluid particle may start "
+       "inside it; its force on the fluid is a column of forces.csv like a wall's."},
       {"probe", true, false,
        "A pressure probe: the pressure interpolated at a point, or averaged over a sensor's face "
        "on a wall (`diameter`), written to probes.csv, optionally with a low-pass filtered "
@@ -627,6 +635,67 @@ std::vector<KeySpec> make_keys() {
                           "comments, an optional header line), relative to the case file's "
                           "folder; times strictly increasing, at least 2 rows; held at the last "
                           "value after its end"}),
+      // [[solid]]
+      bind<&SolidSpec::name>({.section = "solid",
+                              .key = "name",
+                              .kind = KeyKind::String,
+                              .presence = Presence::Computed,
+                              .default_text = "solid0, solid1, ... by index",
+                              .description = "unique name among the walls and solids, used in "
+                                             "messages and outputs (letters, digits, '_', '-', "
+                                             "'.')"}),
+      bind<&SolidSpec::type>({.section = "solid",
+                              .key = "type",
+                              .kind = KeyKind::Choice,
+                              .default_text = "\"box\"",
+                              .description = "shape: an axis-aligned box, a polygon in the (x, z) "
+                                             "plane (2D only), or the closed surface of an STL "
+                                             "file (3D only)",
+                              .choices = {"box", "polygon", "stl"}}),
+      bind<&SolidSpec::min>({.section = "solid",
+                             .key = "min",
+                             .kind = KeyKind::Vector,
+                             .presence = Presence::Computed,
+                             .default_text = "required for box",
+                             .units = "m",
+                             .description = "lower corner of a box"}),
+      bind<&SolidSpec::max>({.section = "solid",
+                             .key = "max",
+                             .kind = KeyKind::Vector,
+                             .presence = Presence::Computed,
+                             .default_text = "required for box",
+                             .units = "m",
+                             .description = "upper corner of a box"}),
+      bind<&SolidSpec::vertices>(
+          {.section = "solid",
+           .key = "vertices",
+           .kind = KeyKind::Points2,
+           .presence = Presence::Computed,
+           .default_text = "required for polygon",
+           .units = "m",
+           .description = "at least 3 [x, z] vertices of a simple polygon, in either order"}),
+      bind<&SolidSpec::file>({.section = "solid",
+                              .key = "file",
+                              .kind = KeyKind::String,
+                              .presence = Presence::Computed,
+                              .default_text = "required for stl",
+                              .description =
+                                  "binary or ASCII STL file, relative to the case file's folder: a "
+                                  "closed, manifold triangulated surface"}),
+      bind<&SolidSpec::scale>({.section = "solid",
+                               .key = "scale",
+                               .kind = KeyKind::Float,
+                               .default_text = "1.0",
+                               .description = "factor applied to the STL file's coordinates "
+                                              "(0.001 for a file in millimetres)",
+                               .range = positive("a scale must be positive")}),
+      bind<&SolidSpec::offset>({.section = "solid",
+                                .key = "offset",
+                                .kind = KeyKind::Vector,
+                                .presence = Presence::Computed,
+                                .default_text = "zero",
+                                .units = "m",
+                                .description = "added to the STL file's scaled coordinates"}),
       // [[probe]]
       bind<&ProbeSpec::name>({.section = "probe",
                               .key = "name",

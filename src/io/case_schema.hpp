@@ -46,11 +46,11 @@ using KeyValue =
 /// wrong struct fail loudly (bad_variant_access) instead of corrupting memory.
 using KeyTarget =
     std::variant<SimulationSpec*, SchemeSpec*, DomainSpec*, OutputSpec*, FluidSpec*, WallSpec*,
-                 MotionSpec*, ProbeSpec*, GaugeSpec*, DampingSpec*, ParallelSpec*>;
+                 MotionSpec*, SolidSpec*, ProbeSpec*, GaugeSpec*, DampingSpec*, ParallelSpec*>;
 using ConstKeyTarget =
     std::variant<const SimulationSpec*, const SchemeSpec*, const DomainSpec*, const OutputSpec*,
-                 const FluidSpec*, const WallSpec*, const MotionSpec*, const ProbeSpec*,
-                 const GaugeSpec*, const DampingSpec*, const ParallelSpec*>;
+                 const FluidSpec*, const WallSpec*, const MotionSpec*, const SolidSpec*,
+                 const ProbeSpec*, const GaugeSpec*, const DampingSpec*, const ParallelSpec*>;
 
 /// A numeric range a Float or Int key must lie in, with the reason shown when it does not.
 struct KeyRange {

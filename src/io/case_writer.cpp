@@ -41,6 +41,9 @@ ConstKeyTarget const_target(const CaseConfig& c, std::string_view section, std::
   if (section == "wall.motion") {
     return &c.walls[i].motion;
   }
+  if (section == "solid") {
+    return &c.solids[i];
+  }
   if (section == "probe") {
     return &c.probes[i];
   }
@@ -79,6 +82,8 @@ std::string to_toml(const CaseConfig& c) {
       count = c.fluids.size();
     } else if (section.name == "wall") {
       count = c.walls.size();
+    } else if (section.name == "solid") {
+      count = c.solids.size();
     } else if (section.name == "probe") {
       count = c.probes.size();
     } else if (section.name == "damping") {

@@ -67,6 +67,9 @@ struct RunWalls {
   std::vector<WallLine> at(double t) const {
     return dimension == 2 ? wall_lines<2>(walls2, t) : wall_lines<3>(walls3, t);
   }
+  std::vector<Segment> solids(double t) const {
+    return dimension == 2 ? solid_outlines<2>(walls2, t) : solid_outlines<3>(walls3, t);
+  }
 };
 
 struct Frame {
@@ -287,6 +290,8 @@ RenderSummary render_series(const RenderOptions& o) {
                                                                      : fmt::format("{:.3g}", time);
     spec.title = fmt::format("t = {} s    {} particles", t_text, s.n);
     spec.walls = clip_walls(walls.at(time), view);
+    for (const Segment& s : walls.solids(time))
+      spec.walls.push_back(s);
 
     t0 = Clock::now();
     const Image img = draw_frame(spec, {s.n, s.points.data(), v.data(), vertical});

@@ -20,6 +20,7 @@ double side(const WallLine& w, double x, double z) {
 template <int D> std::vector<WallLine> wall_lines(const std::vector<Wall<D>>& walls, double t) {
   std::vector<WallLine> lines;
   for (const Wall<D>& w : walls) {
+    if (!w.is_plane()) continue; // solid_outlines draws it
     const WallState<D> s = w.at(t);
     if constexpr (D == 2) {
       lines.push_back({s.point[0], s.point[1], s.normal[0], s.normal[1]});
@@ -30,6 +31,29 @@ template <int D> std::vector<WallLine> wall_lines(const std::vector<Wall<D>>& wa
     }
   }
   return lines;
+}
+
+template <int D> std::vector<Segment> solid_outlines(const std::vector<Wall<D>>& walls, double t) {
+  std::vector<Segment> out;
+  for (const Wall<D>& w : walls) {
+    if (w.is_plane()) continue;
+    const Vec<D> d = w.at(t).displacement;
+    if constexpr (D == 2) {
+      const std::vector<Vec<2>> v = w.solid->outline();
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        const Vec<2> a = v[k] + d, b = v[(k + 1) % v.size()] + d;
+        out.push_back({a[0], a[1], b[0], b[1]});
+      }
+    } else {
+      const double x0 = w.solid->lo()[0] + d[0], x1 = w.solid->hi()[0] + d[0];
+      const double z0 = w.solid->lo()[2] + d[2], z1 = w.solid->hi()[2] + d[2];
+      out.push_back({x0, z0, x1, z0});
+      out.push_back({x1, z0, x1, z1});
+      out.push_back({x1, z1, x0, z1});
+      out.push_back({x0, z1, x0, z0});
+    }
+  }
+  return out;
 }
 
 std::vector<Segment> clip_walls(const std::vector<WallLine>& lines, const View& view) {
@@ -89,5 +113,7 @@ std::vector<std::pair<double, double>> tank_corners(const std::vector<WallLine>&
 
 template std::vector<WallLine> wall_lines<2>(const std::vector<Wall<2>>&, double);
 template std::vector<WallLine> wall_lines<3>(const std::vector<Wall<3>>&, double);
+template std::vector<Segment> solid_outlines<2>(const std::vector<Wall<2>>&, double);
+template std::vector<Segment> solid_outlines<3>(const std::vector<Wall<3>>&, double);
 
 } // namespace houle::render

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/fluid_lattice.hpp"
+#include "io/case_solids.hpp"
 #include "parallel/decompose.hpp"
 #include "waves/damping_zone.hpp"
 #include "waves/piston_wavemaker.hpp"
@@ -100,6 +101,21 @@ template <int D> std::vector<Wall<D>> make_walls(const CaseConfig& c) {
     wall.direction = w.motion.direction.empty() ? wall.normal : to_vec<D>(w.motion.direction);
     wall.direction *= 1.0 / norm(wall.direction);
     wall.motion = make_motion(w.motion, gravity_magnitude(c));
+    walls.push_back(std::move(wall));
+  }
+  // The solids follow the planes (their wall index is their order after them). Their faces on a
+  // fixed plane (an obstacle's base on the floor) are not wetted.
+  std::vector<Plane<D>> fixed;
+  for (const Wall<D>& w : walls)
+    if (!w.motion) fixed.push_back({w.point0, w.normal});
+  for (const SolidSpec& s : c.solids) {
+    Wall<D> wall;
+    wall.name = s.name;
+    const Solid<D> solid = make_solid<D>(s).wetted(fixed);
+    wall.point0 = solid.lo();
+    wall.normal = Vec<D>::unit(D - 1);
+    wall.direction = wall.normal;
+    wall.solid = std::make_shared<const Solid<D>>(solid);
     walls.push_back(std::move(wall));
   }
   return walls;

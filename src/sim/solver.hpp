@@ -75,6 +75,10 @@ public:
         stages_(ssp_stages(opt.integrator)), domain_min_(domain_min), domain_max_(domain_max) {
     dudt_.resize(p_.size());
     drhodt_.resize(p_.size());
+    for (const Wall<D>& w : walls_)
+      if (!w.is_plane() && opt_.wall_model != WallModel::particles)
+        throw std::invalid_argument("solid '" + w.name +
+                                    "': solids act through wall particles (wall_model particles)");
     if (opt_.wall_model == WallModel::particles)
       wall_particles_ =
           lay_wall_particles(walls_, opt_.dx, kernel_.radius(), domain_min_, domain_max_);
@@ -278,8 +282,17 @@ public:
         shifter_.compute(view_, kernel_, opt_.dx, opt_.shifting, opt_.shifting_clumping,
                          std::sqrt(max_u2), dt, shift_, shift_drho_,
                          [&](std::size_t i, Vec<D>& dr) {
-                           for (const WallState<D>& w : now)
-                             if (w.distance(p_.pos[i]) < reach) dr -= w.normal * dot(dr, w.normal);
+                           for (const WallState<D>& w : now) {
+                             if (!w.solid) {
+                               if (w.distance(p_.pos[i]) < reach)
+                                 dr -= w.normal * dot(dr, w.normal);
+                               continue;
+                             }
+                             const Vec<D> y = p_.pos[i] - w.displacement;
+                             if (!w.solid->near_box(y, reach)) continue;
+                             const SurfacePoint<D> sp = w.solid->nearest(y);
+                             if (sp.distance < reach) dr -= sp.normal * dot(dr, sp.normal);
+                           }
                          });
       } else if (shift) {
         shifter_.compute(view_, kernel_, opt_.dx, opt_.shifting, opt_.shifting_clumping,
