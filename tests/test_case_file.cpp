@@ -558,6 +558,28 @@ TEST(CaseFile, SolidErrorsNameTheTableAndKey) {
                  {"[[solid]] #0 name", "[[wall]] 'right'", "must differ"});
 }
 
+// A moving solid: [solid.motion] takes the laws and keys of [wall.motion], its direction
+// required and normalised; it survives the used-parameters round trip.
+TEST(CaseFile, MovingSolidTakesTheWallMotionLaws) {
+  const std::vector<std::string> particles{"scheme.wall_model=\"particles\""};
+  const std::string moving = with_solid +
+                             "[solid.motion]\ntype = \"sinusoidal\"\n"
+                             "amplitude = 0.02\nperiod = 1.0\ndirection = [2.0, 0.0]\n";
+  const CaseConfig c = parse_case(moving, "case.toml", particles);
+  EXPECT_EQ(c.solids[0].motion.type, "sinusoidal");
+  EXPECT_DOUBLE_EQ(c.solids[0].motion.amplitude, 0.02);
+  EXPECT_EQ(c.solids[0].motion.direction, (std::vector<double>{1.0, 0.0}));
+  const CaseConfig again = parse_case(to_toml(c), "used.toml");
+  EXPECT_EQ(again.solids[0].motion.type, "sinusoidal");
+  EXPECT_EQ(again.solids[0].motion.direction, (std::vector<double>{1.0, 0.0}));
+  const std::string no_direction = with(moving, "direction = [2.0, 0.0]\n", "");
+  expect_message(error_of(no_direction, particles), line_of(no_direction, "[solid.motion]"),
+                 {"[[solid]] #0 [motion] direction", "a moving solid needs the direction"});
+  const std::string typo = with(moving, "amplitude", "amplitud");
+  expect_message(error_of(typo, particles), line_of(typo, "amplitud"),
+                 {"[[solid]] #0 [motion] amplitud", "did you mean 'amplitude'?"});
+}
+
 TEST(CaseFile, StlSolidThatIsMissingOrOpenIsRefusedNamingTheFile) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("houle_stl_" + std::to_string(::getpid()));

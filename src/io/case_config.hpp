@@ -50,6 +50,7 @@ struct SolidSpec {
   std::string file;                          ///< STL file; absolute once read
   double scale = 1.0;                        ///< STL coordinates times scale, plus offset (m)
   std::vector<double> offset;                ///< (m); zero by default
+  MotionSpec motion;                         ///< [solid.motion]; its direction is required
   int line = 0;
 };
 

@@ -98,8 +98,8 @@ struct Place {
 };
 
 std::string label(const Place& p) {
-  if (p.section == "wall.motion") {
-    return fmt::format("[[wall]] #{} [motion]", p.index);
+  if (p.section == "wall.motion" || p.section == "solid.motion") {
+    return fmt::format("[[{}]] #{} [motion]", p.section.substr(0, p.section.find('.')), p.index);
   }
   if (p.index >= 0) {
     return fmt::format("[[{}]] #{}", p.section, p.index);
@@ -172,7 +172,7 @@ private:
   void check_box(const Place& p, FluidSpec& f);
   void check_polygon(const Place& p, FluidSpec& f);
   void fill_and_check_walls();
-  void fill_and_check_motion(std::size_t i);
+  void fill_and_check_motion(MotionSpec& m, const Place& p, const std::vector<double>& point);
   [[nodiscard]] std::optional<double> depth_at(const std::vector<double>& point) const;
   void fill_and_check_dampings();
   void fill_and_check_solids();
@@ -187,9 +187,9 @@ private:
 };
 
 const toml::table* CaseReader::table_of(const Place& p) const {
-  if (p.section == "wall.motion") {
-    const auto* wall = table_of({"wall", p.index});
-    return wall ? wall->get_as<toml::table>("motion") : nullptr;
+  if (p.section == "wall.motion" || p.section == "solid.motion") {
+    const auto* owner = table_of({p.section.substr(0, p.section.find('.')), p.index});
+    return owner ? owner->get_as<toml::table>("motion") : nullptr;
   }
   const toml::node* node = root_.get(p.section);
   if (node == nullptr) {
@@ -337,17 +337,19 @@ void CaseReader::check_table_keys(const toml::table& table, const Place& p) cons
   for (const auto* k : keys) {
     names.emplace_back(k->key);
   }
-  if (p.section == "wall") {
+  const bool moves = p.section == "wall" || p.section == "solid";
+  if (moves) {
     names.emplace_back("motion");
   }
   for (auto&& [key, node] : table) {
     const std::string name(key.str());
-    if (p.section == "wall" && name == "motion") {
+    if (moves && name == "motion") {
       if (!node.is_table()) {
-        fail(&node, fmt::format("{}: must be a table: write [wall.motion] after the [[wall]] keys",
-                                label(p, name)));
+        fail(&node, fmt::format("{0}: must be a table: write [{1}.motion] after the [[{1}]] keys",
+                                label(p, name), p.section));
       }
-      check_table_keys(*node.as_table(), {"wall.motion", p.index});
+      check_table_keys(*node.as_table(),
+                       {p.section == "wall" ? "wall.motion" : "solid.motion", p.index});
       continue;
     }
     if (find_key(p.section, name) != nullptr) {
@@ -612,6 +614,7 @@ void CaseReader::read_sections() {
   for (int i = 0; i < entries("solid"); ++i) {
     auto& s = config_.solids[static_cast<std::size_t>(i)];
     read_section({"solid", i}, &s);
+    read_section({"solid.motion", i}, &s.motion);
     s.line = table_line(table_of({"solid", i}));
   }
   config_.probes.resize(static_cast<std::size_t>(entries("probe")));
@@ -793,10 +796,8 @@ std::optional<double> CaseReader::depth_at(const std::vector<double>& point) con
 
 /// The keys of each motion law, their defaults, and the law's own consistency (the wave-maker is
 /// built once here so that an impossible one is reported with the case's file and line).
-void CaseReader::fill_and_check_motion(std::size_t i) {
-  auto& w = config_.walls[i];
-  auto& m = w.motion;
-  const Place p{"wall.motion", static_cast<int>(i)};
+void CaseReader::fill_and_check_motion(MotionSpec& m, const Place& p,
+                                       const std::vector<double>& point) {
   const std::string& type = m.type;
   const auto given = [&](const char* key) { return node_of(p, key) != nullptr; };
   // The keys each law takes (besides type and direction). Optional keys are checked by presence;
@@ -849,12 +850,12 @@ void CaseReader::fill_and_check_motion(std::size_t i) {
                "dispersion of gravity waves");
     }
     if (!m.depth) {
-      m.depth = depth_at(w.point);
+      m.depth = depth_at(point);
       if (!m.depth) {
         missing("depth",
                 fmt::format("the water depth at the paddle (m), and no [[fluid]] block reaches "
-                            "the wall point {} to take it from",
-                            format_vector(w.point)));
+                            "the point {} to take it from",
+                            format_vector(point)));
       }
     }
   }
@@ -1007,6 +1008,32 @@ void CaseReader::fill_and_check_solids() {
     } catch (const SolidError& e) {
       fail_key(p, key, e.what());
     }
+    // A solid has no normal to move along: a moving one names its direction.
+    const Place m{"solid.motion", static_cast<int>(i)};
+    if (s.motion.type != "fixed" && s.motion.direction.empty()) {
+      fail_key(m, "direction",
+               fmt::format("missing: a moving solid needs the direction of its motion, e.g. [1, "
+                           "0{}] along x",
+                           dim_ == 3 ? ", 0" : ""));
+    }
+    if (!s.motion.direction.empty()) {
+      const double d = norm(s.motion.direction);
+      if (d == 0.0) {
+        fail_key(m, "direction", "a zero vector has no direction");
+      }
+      for (auto& c : s.motion.direction) {
+        c /= d;
+      }
+    }
+    // The depth of a wave-maker built as a solid: the water at the lower corner of its box.
+    std::vector<double> corner = s.min;
+    if (s.type == "polygon") {
+      corner = Polygon{s.vertices}.lo();
+    } else if (s.type == "stl") {
+      const Solid<3> solid = make_solid<3>(s);
+      corner = {solid.lo()[0], solid.lo()[1], solid.lo()[2]};
+    }
+    fill_and_check_motion(s.motion, m, corner);
   }
 }
 
@@ -1291,7 +1318,8 @@ CaseConfig CaseReader::read(std::string_view text) {
   }
   fill_and_check_walls();
   for (std::size_t i = 0; i < config_.walls.size(); ++i) {
-    fill_and_check_motion(i);
+    fill_and_check_motion(config_.walls[i].motion, {"wall.motion", static_cast<int>(i)},
+                          config_.walls[i].point);
   }
   fill_and_check_dampings();
   fill_names();

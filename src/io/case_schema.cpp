@@ -1,5 +1,6 @@
 #include "io/case_schema.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 
 #include <cmath>
@@ -131,6 +132,10 @@ std::vector<SectionSpec> make_sections() {
        "plane (2D), or a closed triangulated surface from an STL file (3D). Its faces lying on a "
        "fixed [[wall]] (an obstacle on the floor) are not wetted. No fluid particle may start "
        "inside it; its force on the fluid is a column of forces.csv like a wall's."},
+      {"solid.motion", false, false,
+       "Optional sub-table `[solid.motion]` of a `[[solid]]`: its prescribed motion, the laws and "
+       "keys of `[wall.motion]` (a piston wave-maker may be a solid), `direction` required: the "
+       "solid and its wall particles are displaced by `direction * s(t)` and take its velocity."},
       {"probe", true, false,
        "A pressure probe: the pressure interpolated at a point, or averaged over a sensor's face "
        "on a wall (`diameter`), written to probes.csv, optionally with a low-pass filtered "
@@ -148,7 +153,7 @@ std::vector<SectionSpec> make_sections() {
   };
 }
 
-std::vector<KeySpec> make_keys() {
+std::vector<KeySpec> make_listed_keys() {
   return {
       // [simulation]
       bind<&SimulationSpec::dimension>(
@@ -784,6 +789,34 @@ std::vector<KeySpec> make_keys() {
            .description = "rate of the velocity relaxation at the end of the zone",
            .range = non_negative("a negative rate would accelerate the flow")}),
   };
+}
+
+/// The listed keys, and after the [[solid]] keys those of [solid.motion]: the keys of
+/// [wall.motion], one motion law for both, a solid having no normal to default its direction to.
+std::vector<KeySpec> make_keys() {
+  std::vector<KeySpec> keys = make_listed_keys();
+  std::vector<KeySpec> motion;
+  for (const KeySpec& k : keys) {
+    if (k.section != "wall.motion") {
+      continue;
+    }
+    KeySpec m = k;
+    m.section = "solid.motion";
+    if (m.key == "direction") {
+      m.default_text = "required for a moving solid";
+      m.description = "direction of the displacement; normalised by the parser";
+    } else if (m.key == "depth") {
+      m.default_text = "the water depth at the solid's lower corner (piston types)";
+      m.description = "still-water depth h at the paddle (a piston built as a solid), from the "
+                      "fluid blocks that reach the lower corner of its bounding box when not "
+                      "given";
+    }
+    motion.push_back(m);
+  }
+  auto last_solid = std::find_if(keys.rbegin(), keys.rend(),
+                                 [](const KeySpec& k) { return k.section == "solid"; });
+  keys.insert(last_solid.base(), motion.begin(), motion.end());
+  return keys;
 }
 
 #pragma GCC diagnostic pop

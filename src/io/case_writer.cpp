@@ -41,6 +41,9 @@ ConstKeyTarget const_target(const CaseConfig& c, std::string_view section, std::
   if (section == "wall.motion") {
     return &c.walls[i].motion;
   }
+  if (section == "solid.motion") {
+    return &c.solids[i].motion;
+  }
   if (section == "solid") {
     return &c.solids[i];
   }
@@ -74,8 +77,8 @@ std::string to_toml(const CaseConfig& c) {
   std::string out =
       fmt::format("# Parameters of {}, every default filled in (docs/case-file.md).\n", c.source);
   for (const auto& section : case_sections()) {
-    if (section.name == "wall.motion") {
-      continue; // written inside each [[wall]]
+    if (section.name == "wall.motion" || section.name == "solid.motion") {
+      continue; // written inside each [[wall]] and [[solid]]
     }
     std::size_t count = 1;
     if (section.name == "fluid") {
@@ -95,9 +98,9 @@ std::string to_toml(const CaseConfig& c) {
       out += section.array ? fmt::format("\n[[{}]]\n", section.name)
                            : fmt::format("\n[{}]\n", section.name);
       write_keys(out, c, section.name, i);
-      if (section.name == "wall") {
-        out += "\n[wall.motion]\n";
-        write_keys(out, c, "wall.motion", i);
+      if (section.name == "wall" || section.name == "solid") {
+        out += fmt::format("\n[{}.motion]\n", section.name);
+        write_keys(out, c, fmt::format("{}.motion", section.name), i);
       }
     }
   }

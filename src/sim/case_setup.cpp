@@ -114,7 +114,8 @@ template <int D> std::vector<Wall<D>> make_walls(const CaseConfig& c) {
     const Solid<D> solid = make_solid<D>(s).wetted(fixed);
     wall.point0 = solid.lo();
     wall.normal = Vec<D>::unit(D - 1);
-    wall.direction = wall.normal;
+    wall.direction = s.motion.direction.empty() ? wall.normal : to_vec<D>(s.motion.direction);
+    wall.motion = make_motion(s.motion, gravity_magnitude(c));
     wall.solid = std::make_shared<const Solid<D>>(solid);
     walls.push_back(std::move(wall));
   }
