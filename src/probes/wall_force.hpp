@@ -67,10 +67,16 @@ void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
   std::vector<Vec<D>> unused_dudt;
   std::vector<double> unused_drhodt;
   const Rates rates(v, gravity, opt, unused_dudt, unused_drhodt);
-  for (std::uint32_t k = 0; k < v.size(); ++k) {
-    if (!v.is_ghost(k)) continue;
-    const std::uint64_t bits = g.walls[v.ghost_index(k)];
-    if ((bits & wall_mask) == 0) continue;
+  // The force of each ghost, on every thread (each one's sum in the same order whatever the
+  // thread), then added to its walls in view order: the same bits on any thread count.
+  static thread_local std::vector<Vec<D>> per_ghost;
+  per_ghost.assign(v.size(), Vec<D>::zero());
+  std::vector<Vec<D>>& of = per_ghost;
+  const auto n = static_cast<std::int64_t>(v.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t kk = 0; kk < n; ++kk) {
+    const auto k = static_cast<std::uint32_t>(kk);
+    if (!v.is_ghost(k) || (g.walls[v.ghost_index(k)] & wall_mask) == 0) continue;
     Vec<D> f = Vec<D>::zero();
     v.for_each_near(v.position(k), kernel.radius2(),
                     [&](std::uint32_t l, const Vec<D>& x_kl, double r2) {
@@ -82,6 +88,13 @@ void add_ghost_forces(const NeighborView<D>& v, const GhostSet<D>& g,
                       for (int d = 0; d < D; ++d)
                         f[d] -= si[d] * v.vol[l];
                     });
+    of[k] = f;
+  }
+  for (std::uint32_t k = 0; k < v.size(); ++k) {
+    if (!v.is_ghost(k)) continue;
+    const std::uint64_t bits = g.walls[v.ghost_index(k)];
+    if ((bits & wall_mask) == 0) continue;
+    const Vec<D> f = of[k];
     const int count = std::popcount(bits);
     if (count == 1) {
       force[static_cast<std::size_t>(std::countr_zero(bits))] += f;
