@@ -71,12 +71,23 @@ set(HOULE_WARNINGS -Wall -Wextra -Wpedantic)
 # The library: everything but the command-line front end.
 file(GLOB_RECURSE HOULE_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER HOULE_LIB_SOURCES EXCLUDE REGEX "/src/app/")
-add_library(houle_lib STATIC ${HOULE_LIB_SOURCES})
+# CGAL's target adds -frounding-math (its exact predicates need it) to whoever compiles with it:
+# only solid.cpp does, in an object library of its own, so that the solver's loops keep their
+# usual floating-point optimisation; the library links CGAL's libraries only.
+list(FILTER HOULE_LIB_SOURCES EXCLUDE REGEX "/src/boundary/solid\\.cpp$")
+add_library(houle_geometry OBJECT ${CMAKE_SOURCE_DIR}/src/boundary/solid.cpp)
+target_include_directories(houle_geometry PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(houle_geometry PRIVATE ${HOULE_WARNINGS})
+target_link_libraries(houle_geometry PRIVATE CGAL::CGAL fmt::fmt)
+add_library(houle_lib STATIC ${HOULE_LIB_SOURCES} $<TARGET_OBJECTS:houle_geometry>)
 target_include_directories(houle_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_compile_options(houle_lib PRIVATE ${HOULE_WARNINGS})
 target_link_libraries(houle_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt
   nlohmann_json::nlohmann_json PkgConfig::CAIRO)
-target_link_libraries(houle_lib PRIVATE CGAL::CGAL)
+# CGAL's libraries only (its target's compile options stay with houle_geometry).
+find_package(Threads REQUIRED)
+target_link_libraries(houle_lib PRIVATE ${GMPXX_LIBRARIES} ${MPFR_LIBRARIES} ${GMP_LIBRARIES}
+  Threads::Threads)
 if(MPI_CXX_FOUND)
   target_link_libraries(houle_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(houle_lib PRIVATE HOULE_HAVE_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

@@ -10,7 +10,7 @@
 #   interface     what the user sees: case files, errors and exit codes, outputs, restarts, plots
 set(houle_test_categories
   # Regression bands first (a test of a theory suite may be one).
-  "^HydrostaticTank\\.LongRunDrift" regression
+  "^(HydrostaticTank\\.LongRunDrift|DamBreak\\.OverAnObstacle)" regression
   # Conservation laws and exact identities.
   "^(HydrostaticTank\\.EnergyDoesNotGrow|StandingWave\\.LinearJumpEnergyBudget)" conservation
   "^(MomentumTest|SymmetricPairLoopTest|WallForceTest|Determinism|EmptySlabs|SlabDecomposition|Rebalance|CellGridTest|Restart)[./]" conservation

@@ -89,7 +89,8 @@ TEST_P(ShippedCase, RunsAFewStepsAndWritesItsOutputs) {
 INSTANTIATE_TEST_SUITE_P(Cli, ShippedCase,
                          ::testing::Values("hydrostatic_tank_2d", "dam_break_2d", "dam_break_3d",
                                            "wave_flume_2d", "solitary_wall_2d", "focused_wall_2d",
-                                           "triangular_jet_2d", "dam_break_obstacle_2d"));
+                                           "triangular_jet_2d", "dam_break_obstacle_2d",
+                                           "dam_break_obstacle_3d", "solitary_breakwater_2d"));
 
 TEST(Cli, BadInputExitsWithTwoAndNamesTheKey) {
   const fs::path dir = temp_dir("bad");

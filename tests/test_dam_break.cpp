@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "probes/wall_force.hpp"
 #include "shipped_case.hpp"
 #include "sim/case_setup.hpp"
 
@@ -80,6 +81,55 @@ TEST(DamBreak, FrontBehindRitterAndArrivesWithLobovsky) {
 TEST(DamBreak, WallParticlesHoldTheFrontBetter) {
   const std::uint64_t crossings = check_front_and_walls({"scheme.wall_model=\"particles\""});
   EXPECT_LT(static_cast<double>(crossings), 1.3 * 154);
+}
+
+} // namespace
+} // namespace houle
+
+namespace houle {
+namespace {
+
+// The dam break over an obstacle (cases/dam_break_obstacle_2d.toml: a box 0.12 x 0.06 m on the
+// floor at x = 0.9 m, wall particles, delta-SPH of the linear jump) at dx = 0.015 m to
+// t sqrt(g/H) = 8.6: the front hits the box, is thrown over it and falls beyond. No particle may
+// end a step inside the box (the safeguard sends back those the wall particles let in), and the
+// box's force on the water points upstream over the run (its x impulse is negative: the water
+// pushes it downstream; sampled every 20 steps: -71.4 N s/m). The crossings are a regression
+// band: measured 4 917 in all (9.3e-4 of the particle-steps), 2 072 of them on the box, at this
+// resolution (the shipped case at dx = 0.0075 m: 12 654, 2.2e-4, 5 501 on the box;
+// docs/validation/wall-particles.md); the band is 1.4e-3 of the particle-steps, 1.5 times the
+// measured figure. The target of the walls issue is 1e-6.
+TEST(DamBreak, OverAnObstacleTheBoxHoldsTheWater) {
+  const CaseConfig c = test::shipped_case("dam_break_obstacle_2d.toml",
+                                          {"simulation.dx=0.015", "simulation.t_end=1.5"});
+  Solver<2> s = make_solver<2>(c);
+  const std::size_t box = s.walls().size() - 1;
+  ASSERT_EQ(s.walls()[box].name, "obstacle");
+  std::uint64_t particle_steps = 0, inside = 0;
+  double impulse_x = 0.0;
+  while (s.time() < c.simulation.t_end) {
+    s.step(c.simulation.t_end);
+    particle_steps += s.particles().size();
+    for (const Vec<2>& x : s.particles().pos)
+      inside += s.walls()[box].solid->contains(x);
+    if (s.step_count() % 20 == 0) {
+      std::vector<Vec<2>> f;
+      wall_forces(s.build_view(s.time()), s.ghosts(), s.walls(), s.kernel(), s.gravity(),
+                  s.fluid_rates_options(), f);
+      impulse_x += f[box][0] * s.last_dt() * 20.0;
+    }
+  }
+  const auto& per_wall = s.wall_crossings_per_wall();
+  std::printf("[ measured ] obstacle: %llu crossings in all (%.2e of %llu particle-steps), %llu "
+              "on the box; box x impulse (sampled) %.3f N s/m; particles inside the box %llu\n",
+              static_cast<unsigned long long>(s.wall_crossings()),
+              static_cast<double>(s.wall_crossings()) / static_cast<double>(particle_steps),
+              static_cast<unsigned long long>(particle_steps),
+              static_cast<unsigned long long>(per_wall[box]), impulse_x,
+              static_cast<unsigned long long>(inside));
+  EXPECT_EQ(inside, 0U);
+  EXPECT_LT(impulse_x, 0.0);
+  EXPECT_LE(static_cast<double>(s.wall_crossings()), 1.4e-3 * static_cast<double>(particle_steps));
 }
 
 } // namespace

@@ -85,6 +85,11 @@ TEST(SolidTest, PolygonThatIsNotSimpleIsRefusedNamingTheEdges) {
               (void)polygon_solid({v2(0, 0), v2(1, 1)});
             }).find("at least 3"),
             std::string::npos);
+  // The first vertex repeated at the end: named as such, not as crossing edges.
+  const std::string closed = solid_error([] {
+    (void)polygon_solid({v2(0, 0), v2(1, 0), v2(1, 1), v2(0, 1), v2(0, 0)});
+  });
+  EXPECT_NE(closed.find("two equal vertices in a row (5 and 1"), std::string::npos) << closed;
 }
 
 TEST(SolidTest, BoxIsAClosedSurfaceWithTheBoxsVolume) {
@@ -200,6 +205,26 @@ TEST(SolidTest, FacesOnTheFloorAreNotWetted) {
   const SurfacePoint<3> m = c.nearest(v3(0.05, 0.03, 0.01));
   EXPECT_NEAR(m.distance, -0.03, 1e-12);
   EXPECT_NEAR(m.normal[1], -1.0, 1e-12);
+  // A box sunk 0.1 m into the floor: its side triangles cross the floor plane and stay wetted
+  // whole (none of them is dropped for a centroid below the floor), its base is dry.
+  const Solid<3> sunk =
+      box_solid<3>(v3(0, 0, -0.1), v3(0.1, 0.1, 0.15)).wetted({{v3(0, 0, 0), v3(0, 0, 1)}});
+  for (const Vec<3>& x : {v3(0.01, 0.05, 0.01), v3(0.09, 0.05, 0.01), v3(0.05, 0.01, 0.01),
+                          v3(0.05, 0.09, 0.01), v3(0.05, 0.05, 0.14)}) {
+    const SurfacePoint<3> s = sunk.nearest(x);
+    EXPECT_NEAR(s.distance, -0.01, 1e-12) << x[0] << " " << x[1] << " " << x[2];
+  }
+}
+
+TEST(SolidTest, SelfIntersectingMeshIsRefused) {
+  // Two tetrahedra crossing each other, given as one surface.
+  const std::vector<Vec<3>> v{v3(0, 0, 0),       v3(1, 0, 0),       v3(0, 1, 0),
+                              v3(0, 0, 1),       v3(0.2, 0.2, 0.2), v3(1.2, 0.2, 0.2),
+                              v3(0.2, 1.2, 0.2), v3(0.2, 0.2, 1.2)};
+  const std::vector<std::array<std::size_t, 3>> t{{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3},
+                                                  {4, 5, 6}, {4, 5, 7}, {4, 6, 7}, {5, 6, 7}};
+  const std::string m = solid_error([&] { (void)mesh_solid(v, t); });
+  EXPECT_NE(m.find("intersects itself"), std::string::npos) << m;
 }
 
 /// The walls of a 2D tank [0, 1] with a floor, and a box [0.4, 0.52] x [0, 0.06] on the floor.

@@ -264,6 +264,21 @@ TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithAMovingSolid) {
   for (const Vec<D>& x : solver.particles().pos)
     EXPECT_FALSE(
         solver.walls()[b].solid->contains(x - solver.walls()[b].at(solver.time()).displacement));
+  // The box's wall particles are where the box is: laid at t = 0, displaced by s(t) along x.
+  solver.build_view(solver.time());
+  const auto& g = solver.ghosts();
+  const auto& laid = solver.wall_particles();
+  double moved = 0.0, at_start = 0.0;
+  std::size_t count = 0, count0 = 0;
+  for (std::size_t k = 0; k < g.size(); ++k)
+    if (g.walls[k] == std::uint64_t{1} << b) moved += g.pos[k][0], ++count;
+  for (std::size_t j = 0; j < laid.size(); ++j)
+    if (laid.wall[j] == b) at_start += laid.offset[j][0], ++count0;
+  ASSERT_EQ(count, count0);
+  ASSERT_GT(count, 0U);
+  EXPECT_NEAR((moved - at_start) / static_cast<double>(count),
+              solver.walls()[b].at(solver.time()).displacement[0], 1e-12);
+  EXPECT_GT(solver.walls()[b].at(solver.time()).displacement[0], 1e-4); // it moved
 }
 
 // A 2D column of height H = 0.4 m and width W = 0.2 m at rest with its hydrostatic initial

@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -80,8 +81,8 @@ template <> struct SolidGeometry<2> {
 };
 
 template <> struct SolidGeometry<3> {
-  Mesh mesh;     ///< closed, oriented outward
-  Mesh wet_mesh; ///< the triangles nearest() looks at, oriented as in mesh
+  Mesh mesh;                         ///< closed, oriented outward
+  std::vector<Mesh::Face_index> wet; ///< the triangles nearest() looks at (all when empty)
   Tree wet_tree;
   std::unique_ptr<Side> side;
   Vec<3> lo, hi;
@@ -90,13 +91,16 @@ template <> struct SolidGeometry<3> {
   SolidGeometry() = default;
   SolidGeometry(const SolidGeometry&) = delete; // the trees point into the meshes
 
-  /// Builds the search structures once mesh and wet_mesh are set; queries are then read-only,
+  /// Builds the search structures once mesh and wet are set; queries are then read-only,
   /// safe on any number of threads.
   void build() {
     side = std::make_unique<Side>(mesh);
     // Side_of_triangle_mesh builds its tree at its first query: make it here, once.
     (void)(*side)(K::Point_3(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])));
-    wet_tree.insert(faces(wet_mesh).first, faces(wet_mesh).second, wet_mesh);
+    if (wet.empty())
+      wet_tree.insert(faces(mesh).first, faces(mesh).second, mesh);
+    else
+      wet_tree.insert(wet.begin(), wet.end(), mesh);
     wet_tree.build();
     wet_tree.accelerate_distance_queries();
   }
@@ -108,7 +112,7 @@ template <> struct SolidGeometry<3> {
     const auto [c, face] = wet_tree.closest_point_and_primitive(p);
     SurfacePoint<3> out{};
     out.point = Vec<3>{{c.x(), c.y(), c.z()}};
-    const K::Vector_3 n = PMP::compute_face_normal(face, wet_mesh);
+    const K::Vector_3 n = PMP::compute_face_normal(face, mesh);
     out.normal = Vec<3>{{n.x(), n.y(), n.z()}};
     const bool inside = contains(x);
     const double d = norm(x - out.point);
@@ -166,7 +170,7 @@ std::shared_ptr<G3> make_mesh_geometry(const std::vector<Vec<3>>& vertices,
     for (std::size_t k = 0; k < 3; ++k)
       if (tri[k] >= vertices.size())
         throw SolidError(fmt::format("{}: triangle {} refers to vertex {}, of {}", where, t + 1,
-                                     tri[k], vertices.size()));
+                                     tri[k] + 1, vertices.size()));
     if (CGAL::collinear(points[tri[0]], points[tri[1]], points[tri[2]]))
       throw SolidError(fmt::format("{}: triangle {} is degenerate (vertices {}, {}, {} on one "
                                    "line)",
@@ -187,7 +191,16 @@ std::shared_ptr<G3> make_mesh_geometry(const std::vector<Vec<3>>& vertices,
         "({}, {}, {}) to ({}, {}, {}) (a solid must be a closed, manifold surface)",
         where, static_cast<std::size_t>(f.idx()) + 1, a.x(), a.y(), a.z(), b.x(), b.y(), b.z()));
   }
-  if (!PMP::is_outward_oriented(g->mesh)) PMP::reverse_face_orientations(g->mesh);
+  // Every shell oriented so that the mesh bounds a volume (an STL of several bodies too).
+  PMP::orient_to_bound_a_volume(g->mesh);
+  std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> crossing;
+  PMP::self_intersections(g->mesh, std::back_inserter(crossing));
+  if (!crossing.empty())
+    throw SolidError(fmt::format("{}: the surface intersects itself: triangles {} and {} cross "
+                                 "(a solid must bound a volume; {} crossing pairs in all)",
+                                 where, static_cast<std::size_t>(crossing.front().first.idx()) + 1,
+                                 static_cast<std::size_t>(crossing.front().second.idx()) + 1,
+                                 crossing.size()));
   g->volume = CGAL::to_double(PMP::volume(g->mesh));
   const auto box = CGAL::bbox_3(points.begin(), points.end());
   g->lo = Vec<3>{{box.xmin(), box.ymin(), box.zmin()}};
@@ -195,30 +208,22 @@ std::shared_ptr<G3> make_mesh_geometry(const std::vector<Vec<3>>& vertices,
   return g;
 }
 
-/// The wet mesh of g: the triangles of its mesh whose centroid is in front of every plane.
-void set_wet_mesh(G3& g, const std::vector<Plane<3>>& planes) {
+/// The wet faces of g: those not lying on or behind one of the planes, i.e. with a vertex in front
+/// of every plane (a triangle that crosses a plane stays whole, so that no hole opens).
+void set_wet_faces(G3& g, const std::vector<Plane<3>>& planes) {
   const double tol = kOnPlane * size_of(g.lo, g.hi);
-  std::vector<K::Point_3> points(g.mesh.points().begin(), g.mesh.points().end());
-  std::vector<std::vector<std::size_t>> soup;
+  g.wet.clear();
   for (auto f : faces(g.mesh)) {
-    std::vector<std::size_t> tri;
-    Vec<3> centroid = Vec<3>::zero();
-    for (auto v : vertices_around_face(halfedge(f, g.mesh), g.mesh)) {
-      tri.push_back(static_cast<std::size_t>(v.idx()));
-      const K::Point_3& p = g.mesh.point(v);
-      centroid += Vec<3>{{p.x(), p.y(), p.z()}} * (1.0 / 3.0);
-    }
     const bool wet = std::all_of(planes.begin(), planes.end(), [&](const Plane<3>& pl) {
-      return dot(centroid - pl.point, pl.normal) > tol;
+      for (auto v : vertices_around_face(halfedge(f, g.mesh), g.mesh)) {
+        const K::Point_3& p = g.mesh.point(v);
+        if (dot(Vec<3>{{p.x(), p.y(), p.z()}} - pl.point, pl.normal) > tol) return true;
+      }
+      return false;
     });
-    if (wet) soup.push_back(std::move(tri));
+    if (wet) g.wet.push_back(f);
   }
   // Nothing wet (a solid buried behind the walls): the whole surface, so that queries answer.
-  if (soup.empty()) {
-    g.wet_mesh = g.mesh;
-    return;
-  }
-  PMP::polygon_soup_to_polygon_mesh(points, soup, g.wet_mesh);
 }
 
 } // namespace
@@ -261,11 +266,13 @@ Solid<2> polygon_solid(const std::vector<Vec<2>>& vertices) {
                           g->polygon[static_cast<int>((i + 1) % n)]);
     };
     for (std::size_t i = 0; i < n; ++i)
+      if (seg(i).is_degenerate())
+        throw SolidError(fmt::format("the polygon has two equal vertices in a row ({} and {}; "
+                                     "the first vertex is not repeated at the end)",
+                                     i + 1, (i + 1) % n + 1));
+    for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = i + 1; j < n; ++j) {
         const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
-        if (seg(i).is_degenerate())
-          throw SolidError(fmt::format("the polygon has two equal vertices in a row ({} and {})",
-                                       i + 1, (i + 1) % n + 1));
         if (!adjacent && CGAL::do_intersect(seg(i), seg(j)))
           throw SolidError(fmt::format("the polygon is not simple: edge {} (vertices {} to {}) "
                                        "meets edge {} (vertices {} to {})",
@@ -282,7 +289,6 @@ Solid<2> polygon_solid(const std::vector<Vec<2>>& vertices) {
 Solid<3> mesh_solid(const std::vector<Vec<3>>& vertices,
                     const std::vector<std::array<std::size_t, 3>>& triangles) {
   auto g = make_mesh_geometry(vertices, triangles, "the triangulated surface");
-  g->wet_mesh = g->mesh;
   g->build();
   return Solid<3>(std::move(g));
 }
@@ -300,7 +306,6 @@ Solid<3> stl_solid(const std::string& path, double scale, const Vec<3>& offset) 
   for (const auto& p : points)
     v.push_back(Vec<3>{{p.x(), p.y(), p.z()}} * scale + offset);
   auto g = make_mesh_geometry(v, triangles, fmt::format("STL file '{}'", path));
-  g->wet_mesh = g->mesh;
   g->build();
   return Solid<3>(std::move(g));
 }
@@ -369,7 +374,7 @@ template <int D> Solid<D> Solid<D>::wetted(const std::vector<Plane<D>>& planes) 
     g->lo = g_->lo;
     g->hi = g_->hi;
     g->volume = g_->volume;
-    set_wet_mesh(*g, planes);
+    set_wet_faces(*g, planes);
     g->build();
     return Solid<3>(std::move(g));
   }

@@ -51,7 +51,7 @@ template <int D> Solid<D> box_solid(const Vec<D>& lo, const Vec<D>& hi);
 Solid<2> polygon_solid(const std::vector<Vec<2>>& vertices);
 /// A closed triangulated surface: vertices and triangles (indices into the vertices), in any
 /// consistent or inconsistent orientation. Throws SolidError naming a degenerate triangle, or one
-/// on a border when the surface is not closed.
+/// on a border when the surface is not closed, or two that cross when it intersects itself.
 Solid<3> mesh_solid(const std::vector<Vec<3>>& vertices,
                     const std::vector<std::array<std::size_t, 3>>& triangles);
 /// The closed surface of an STL file (binary or ASCII), with the checks of mesh_solid();
@@ -67,7 +67,8 @@ public:
   /// The same solid whose faces lying on or behind one of `planes` (the fixed walls it stands on:
   /// the floor under an obstacle) are left out of nearest(): the fluid never touches them, and
   /// the nearest face of a point near the floor is the one the water sees. In 2D the edges are
-  /// clipped exactly; in 3D a triangle is left out when its centroid is not in front of a plane.
+  /// clipped exactly; in 3D a triangle is left out when none of its vertices is in front of a
+  /// plane (one crossing a plane stays whole).
   Solid wetted(const std::vector<Plane<D>>& planes) const;
 
   const Vec<D>& lo() const; ///< corner of the bounding box

@@ -938,6 +938,13 @@ void CaseReader::fill_and_check_motion(MotionSpec& m, const Place& p,
 }
 
 void CaseReader::fill_and_check_solids() {
+  // The force meter and the ghosts mark their walls with one bit of a 64-bit word.
+  constexpr std::size_t kMaxBoundaries = 64;
+  if (config_.walls.size() + config_.solids.size() > kMaxBoundaries) {
+    fail(table_of({config_.solids.empty() ? "wall" : "solid", 0}),
+         fmt::format("{} walls and {} solids: houle takes at most {} in all", config_.walls.size(),
+                     config_.solids.size(), kMaxBoundaries));
+  }
   for (std::size_t i = 0; i < config_.solids.size(); ++i) {
     auto& s = config_.solids[i];
     const Place p{"solid", static_cast<int>(i)};
