@@ -94,10 +94,10 @@ namespace {
 // t sqrt(g/H) = 8.6: the front hits the box, is thrown over it and falls beyond. No particle may
 // end a step inside the box (the safeguard sends back those the wall particles let in), and the
 // box's force on the water points upstream over the run (its x impulse is negative: the water
-// pushes it downstream; sampled every 20 steps: -71.4 N s/m). The crossings are a regression
-// band: measured 4 917 in all (9.3e-4 of the particle-steps), 2 072 of them on the box, at this
+// pushes it downstream; sampled every 20 steps: -69.8 N s/m). The crossings are a regression
+// band: measured 4 665 in all (8.8e-4 of the particle-steps), 1 943 of them on the box, at this
 // resolution (the shipped case at dx = 0.0075 m: 12 654, 2.2e-4, 5 501 on the box;
-// docs/validation/wall-particles.md); the band is 1.4e-3 of the particle-steps, 1.5 times the
+// docs/validation/wall-particles.md); the band is 1.4e-3 of the particle-steps, 1.6 times the
 // measured figure. The target of the walls issue is 1e-6.
 TEST(DamBreak, OverAnObstacleTheBoxHoldsTheWater) {
   const CaseConfig c = test::shipped_case("dam_break_obstacle_2d.toml",

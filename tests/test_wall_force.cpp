@@ -69,6 +69,19 @@ TEST(WallForce, StageWeightsAreTheButcherWeights) {
   EXPECT_NEAR(ssp_stage_weight(kSspRk2, 1), 0.5, 1e-15);
 }
 
+/// The block of the momentum tests: 16^2 (8^3) particles of spacing kDx from the origin, thrown
+/// at V0 = 1 m/s along x and V0/2 down; x_w is its face x = n kDx, where the side wall stands.
+template <int D> std::pair<ParticleSet<D>, double> thrown_block() {
+  std::array<int, D> n;
+  n.fill(D == 2 ? 16 : 8);
+  auto p = houle_test::make_block<D>(n, kDx, kRho0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vel[i][0] = 1.0;
+    p.vel[i][D - 1] = -0.5;
+  }
+  return {p, n[0] * kDx};
+}
+
 // A block moving at V0 (towards the side wall and down onto the bottom) for 200 steps (80 in 3D),
 // no gravity:
 // P(t) - P(0) = sum of the wall impulses (ghost forces with the stage weights, plus the momentum
@@ -78,15 +91,8 @@ TEST(WallForce, StageWeightsAreTheButcherWeights) {
 // different pressures along it takes a tangential part too; the identity holds all the same, the
 // wall force being the sum of the very pair forces of its particles.
 template <int D> void check_impulse_equals_momentum_change(WallModel model) {
-  const double c0 = 20.0, v0 = 1.0;
-  std::array<int, D> n;
-  n.fill(D == 2 ? 16 : 8);
-  auto p = houle_test::make_block<D>(n, kDx, kRho0);
-  const double x_w = n[0] * kDx;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.vel[i][0] = v0;
-    p.vel[i][D - 1] = -0.5 * v0;
-  }
+  const double c0 = 20.0;
+  const auto [p, x_w] = thrown_block<D>();
   const double box = D == 2 ? 1.0 : 0.3; // the domain: the wall particles cover it
   Solver<D> solver(p, corner_walls<D>(x_w), Vec<D>::zero(), options<D>(c0, model),
                    houle_test::filled<D>(-box), houle_test::filled<D>(box));
@@ -138,15 +144,8 @@ TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithWallParticles) {
 // impulses and the safeguard's kicks, to round-off; and the box stops a good part of the block.
 TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithASolid) {
   constexpr int D = TypeParam::value;
-  const double c0 = 20.0, v0 = 1.0;
-  std::array<int, D> n;
-  n.fill(D == 2 ? 16 : 8);
-  auto p = houle_test::make_block<D>(n, kDx, kRho0);
-  const double x_w = n[0] * kDx;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.vel[i][0] = v0;
-    p.vel[i][D - 1] = -0.5 * v0;
-  }
+  const double c0 = 20.0;
+  const auto [p, x_w] = thrown_block<D>();
   std::vector<Wall<D>> walls{fixed_wall<D>("bottom", D - 1, 0.0, 1.0)};
   Vec<D> lo = houle_test::filled<D>(-0.1), hi = houle_test::filled<D>(0.2);
   lo[0] = x_w;

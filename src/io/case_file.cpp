@@ -1006,11 +1006,15 @@ void CaseReader::fill_and_check_solids() {
       }
       key = "file";
     }
+    // The lower corner of its bounding box: where a wave-maker built as a solid takes its depth.
+    std::vector<double> corner;
     try {
       if (dim_ == 2) {
-        (void)make_solid<2>(s);
+        const Solid<2> solid = make_solid<2>(s);
+        corner = {solid.lo()[0], solid.lo()[1]};
       } else {
-        (void)make_solid<3>(s);
+        const Solid<3> solid = make_solid<3>(s);
+        corner = {solid.lo()[0], solid.lo()[1], solid.lo()[2]};
       }
     } catch (const SolidError& e) {
       fail_key(p, key, e.what());
@@ -1031,14 +1035,6 @@ void CaseReader::fill_and_check_solids() {
       for (auto& c : s.motion.direction) {
         c /= d;
       }
-    }
-    // The depth of a wave-maker built as a solid: the water at the lower corner of its box.
-    std::vector<double> corner = s.min;
-    if (s.type == "polygon") {
-      corner = Polygon{s.vertices}.lo();
-    } else if (s.type == "stl") {
-      const Solid<3> solid = make_solid<3>(s);
-      corner = {solid.lo()[0], solid.lo()[1], solid.lo()[2]};
     }
     fill_and_check_motion(s.motion, m, corner);
   }
