@@ -34,6 +34,10 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # (src/boundary/solid.cpp, its only user): point in polygon or closed mesh, nearest surface point.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
+# pugixml (Debian libpugixml-dev) parses the XML of the .vtu/.pvtu/.pvd files houle reads back;
+# zlib computes the checkpoints' CRC-32 and compresses the snapshots' appended data.
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
 # MPI (docs/cluster.md): optional; without it houle runs on one process, the same code path.
 # MPI found or said loudly: without it the MPI tests (label mpi) are not built. Where MPI must be
 # there (CI, HOULE_REQUIRE_MPI=ON or the environment variable of that name set), its absence is an
@@ -84,6 +88,7 @@ target_include_directories(houle_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINA
 target_compile_options(houle_lib PRIVATE ${HOULE_WARNINGS})
 target_link_libraries(houle_lib PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus fmt::fmt
   nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+target_link_libraries(houle_lib PRIVATE pugixml::pugixml ZLIB::ZLIB)
 # CGAL's libraries only (its target's compile options stay with houle_geometry).
 find_package(Threads REQUIRED)
 target_link_libraries(houle_lib PRIVATE ${GMPXX_LIBRARIES} ${MPFR_LIBRARIES} ${GMP_LIBRARIES}
@@ -116,7 +121,7 @@ if(HOULE_BUILD_TESTS)
   file(GLOB HOULE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(houle_tests ${HOULE_TEST_SOURCES})
   target_compile_options(houle_tests PRIVATE ${HOULE_WARNINGS})
-  target_link_libraries(houle_tests PRIVATE houle_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(houle_tests PRIVATE houle_lib GTest::gtest GTest::gtest_main pugixml::pugixml)
   target_compile_definitions(houle_tests PRIVATE
     HOULE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HOULE_BINARY="$<TARGET_FILE:houle>")
   add_dependencies(houle_tests houle)
@@ -167,7 +172,7 @@ if(HOULE_BUILD_TESTS)
   set(houle_pytest_files "")
   function(houle_pytest name label)
     add_test(NAME python.${name}
-      COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_SOURCE_DIR}/python/tests/test_${name}.py
+      COMMAND /usr/bin/python3 -m pytest -q -rs ${CMAKE_SOURCE_DIR}/python/tests/test_${name}.py
         --houle $<TARGET_FILE:houle>)
     set_tests_properties(python.${name} PROPERTIES TIMEOUT 300 LABELS ${label})
     set(houle_pytest_files ${houle_pytest_files} test_${name}.py PARENT_SCOPE)
@@ -189,6 +194,16 @@ if(HOULE_BUILD_TESTS)
   houle_pytest(runner interface)
   # The snapshot reader (houle_tools/vtu_reader.py) on a short run houle wrote.
   houle_pytest(vtu_reader interface)
+  # VTK's own readers on every kind of file a run writes (.vtu raw and compressed, 2D and 3D,
+  # .pvtu of 2 processes, .pvd), and a corrupted header they must refuse. Reported as skipped
+  # (with the reason) only where VTK's Python bindings are missing; `make deps` installs them.
+  houle_pytest(vtk_reads_output interface)
+  set_tests_properties(python.vtk_reads_output PROPERTIES
+    SKIP_REGULAR_EXPRESSION "VTK's Python bindings .* are not installed")
+  if(MPI_CXX_FOUND)
+    set_tests_properties(python.vtk_reads_output PROPERTIES
+      ENVIRONMENT "HOULE_MPIEXEC=${MPIEXEC_EXECUTABLE}")
+  endif()
   file(GLOB houle_pytest_found RELATIVE ${CMAKE_SOURCE_DIR}/python/tests CONFIGURE_DEPENDS
     ${CMAKE_SOURCE_DIR}/python/tests/test_*.py)
   foreach(f IN LISTS houle_pytest_found)

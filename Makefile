@@ -9,7 +9,8 @@ PY := PYTHONPATH=$(CURDIR)/python /usr/bin/python3 -m
 # Debian packages the project needs (build, tests, benchmarks, plots).
 DEBIAN_PACKAGES := cmake make g++ git libtomlplusplus-dev libcli11-dev libfmt-dev \
   nlohmann-json3-dev libgtest-dev libbenchmark-dev python3-numpy python3-matplotlib python3-pytest \
-  libcairo2-dev pkgconf fonts-dejavu-core libcgal-dev \
+  libcairo2-dev pkgconf fonts-dejavu-core libcgal-dev libpugixml-dev zlib1g-dev \
+  python3-vtk9 \
   libopenmpi-dev openmpi-bin
 
 .PHONY: all deps build demo test bench clean format

@@ -1,7 +1,8 @@
 // The .vtu reader against the writer: every array of every type the writer knows comes back with
-// the same values bit for bit (all are exact in double), 2D positions padded with z = 0; and a
-// damaged file (any truncation, a wrong block size, a foreign layout) is an IoError, never a
-// crash or garbage. The .pvd reader reads back what PvdSeries writes, without rewriting it.
+// the same values bit for bit (all are exact in double), 2D positions padded with z = 0, raw or
+// zlib-compressed; and a damaged file (any truncation, a wrong block size, a corrupted compressed
+// block, a foreign layout) is an IoError, never a crash or garbage. The .pvd reader reads back what
+// PvdSeries writes, without rewriting it.
 #include "io/atomic_file.hpp"
 #include "io/pvd_reader.hpp"
 #include "io/pvd_series.hpp"
@@ -53,36 +54,45 @@ bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+constexpr VtuCompression kBoth[] = {VtuCompression::none, VtuCompression::zlib};
+
+const char* name_of(VtuCompression c) {
+  return c == VtuCompression::zlib ? "zlib" : "none";
+}
+
 TEST(VtuReader, RoundTripsEveryTypeOfTheWriter2D) {
-  const Sample s;
-  const std::string bytes = format_vtu(Sample::n, 2, s.pos2.data(), s.fields(), 0.125);
-  const VtuSnapshot r = parse_vtu(bytes, "mem.vtu");
-  ASSERT_EQ(r.n, Sample::n);
-  EXPECT_EQ(r.time, 0.125);
-  ASSERT_EQ(r.points.size(), 3 * Sample::n);
-  for (std::size_t i = 0; i < Sample::n; ++i) {
-    EXPECT_TRUE(same_bits(r.points[3 * i], s.pos2[2 * i]));
-    EXPECT_TRUE(same_bits(r.points[3 * i + 1], s.pos2[2 * i + 1]));
-    EXPECT_EQ(r.points[3 * i + 2], 0.0);
+  for (const VtuCompression c : kBoth) {
+    SCOPED_TRACE(name_of(c));
+    const Sample s;
+    const std::string bytes = format_vtu(Sample::n, 2, s.pos2.data(), s.fields(), 0.125, c);
+    const VtuSnapshot r = parse_vtu(bytes, "mem.vtu");
+    ASSERT_EQ(r.n, Sample::n);
+    EXPECT_EQ(r.time, 0.125);
+    ASSERT_EQ(r.points.size(), 3 * Sample::n);
+    for (std::size_t i = 0; i < Sample::n; ++i) {
+      EXPECT_TRUE(same_bits(r.points[3 * i], s.pos2[2 * i]));
+      EXPECT_TRUE(same_bits(r.points[3 * i + 1], s.pos2[2 * i + 1]));
+      EXPECT_EQ(r.points[3 * i + 2], 0.0);
+    }
+    ASSERT_EQ(r.arrays.size(), 5u);
+    EXPECT_EQ(r.available, (std::vector<std::string>{"velocity", "density", "f", "id", "u"}));
+    const VtuArray* vel = r.find("velocity");
+    ASSERT_NE(vel, nullptr);
+    EXPECT_EQ(vel->type, "Float64");
+    EXPECT_EQ(vel->components, 3);
+    for (std::size_t i = 0; i < Sample::n; ++i) {
+      EXPECT_TRUE(same_bits(vel->values[3 * i], s.vel2[2 * i]));
+      EXPECT_TRUE(same_bits(vel->values[3 * i + 1], s.vel2[2 * i + 1]));
+      EXPECT_EQ(vel->values[3 * i + 2], 0.0);
+      EXPECT_TRUE(same_bits(r.find("density")->values[i], s.rho[i]));
+      EXPECT_EQ(r.find("f")->values[i], static_cast<double>(s.f[i]));
+      EXPECT_EQ(r.find("id")->values[i], static_cast<double>(s.i32[i]));
+      EXPECT_EQ(r.find("u")->values[i], static_cast<double>(s.u32[i]));
+    }
+    EXPECT_EQ(r.find("f")->type, "Float32");
+    EXPECT_EQ(r.find("id")->type, "Int32");
+    EXPECT_EQ(r.find("u")->type, "UInt32");
   }
-  ASSERT_EQ(r.arrays.size(), 5u);
-  EXPECT_EQ(r.available, (std::vector<std::string>{"velocity", "density", "f", "id", "u"}));
-  const VtuArray* vel = r.find("velocity");
-  ASSERT_NE(vel, nullptr);
-  EXPECT_EQ(vel->type, "Float64");
-  EXPECT_EQ(vel->components, 3);
-  for (std::size_t i = 0; i < Sample::n; ++i) {
-    EXPECT_TRUE(same_bits(vel->values[3 * i], s.vel2[2 * i]));
-    EXPECT_TRUE(same_bits(vel->values[3 * i + 1], s.vel2[2 * i + 1]));
-    EXPECT_EQ(vel->values[3 * i + 2], 0.0);
-    EXPECT_TRUE(same_bits(r.find("density")->values[i], s.rho[i]));
-    EXPECT_EQ(r.find("f")->values[i], static_cast<double>(s.f[i]));
-    EXPECT_EQ(r.find("id")->values[i], static_cast<double>(s.i32[i]));
-    EXPECT_EQ(r.find("u")->values[i], static_cast<double>(s.u32[i]));
-  }
-  EXPECT_EQ(r.find("f")->type, "Float32");
-  EXPECT_EQ(r.find("id")->type, "Int32");
-  EXPECT_EQ(r.find("u")->type, "UInt32");
 }
 
 TEST(VtuReader, RoundTrips3DFromDiskAndReadsOnlyWhatIsAsked) {
@@ -103,31 +113,70 @@ TEST(VtuReader, RoundTrips3DFromDiskAndReadsOnlyWhatIsAsked) {
 }
 
 TEST(VtuReader, ReadsAnEmptySnapshot) {
-  const std::string bytes = format_vtu(0, 2, nullptr, {}, 1.0);
-  const VtuSnapshot r = parse_vtu(bytes, "empty.vtu");
-  EXPECT_EQ(r.n, 0u);
-  EXPECT_TRUE(r.points.empty());
-  EXPECT_EQ(r.time, 1.0);
+  for (const VtuCompression c : kBoth) {
+    SCOPED_TRACE(name_of(c));
+    const std::string bytes = format_vtu(0, 2, nullptr, {}, 1.0, c);
+    const VtuSnapshot r = parse_vtu(bytes, "empty.vtu");
+    EXPECT_EQ(r.n, 0u);
+    EXPECT_TRUE(r.points.empty());
+    EXPECT_EQ(r.time, 1.0);
+  }
+}
+
+// Arrays of several compressed pieces (VTK's 32 KiB): one that ends in a partial piece, one of
+// exactly 4096 doubles (its last piece full, which the header writes as 0), compressed on every
+// thread, come back bit for bit; a file of smooth data is smaller compressed; a flipped byte in a
+// compressed piece is an IoError.
+TEST(VtuReader, CompressedPiecesRoundTripAndADamagedOneIsAnError) {
+  for (const std::size_t n : {std::size_t{10000}, std::size_t{4096}}) {
+    std::vector<double> pos(3 * n), p(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      pos[3 * i] = 0.01 * static_cast<double>(i % 100);
+      pos[3 * i + 1] = 0.01 * static_cast<double>(i / 100);
+      pos[3 * i + 2] = std::sin(0.001 * static_cast<double>(i));
+      p[i] = 1000.0 * 9.81 * pos[3 * i + 1];
+    }
+    const std::vector<VtuField> fields{VtuField::scalar("pressure", p.data())};
+    const std::string zlib = format_vtu(n, 3, pos.data(), fields, 0.75, VtuCompression::zlib);
+    const std::string raw = format_vtu(n, 3, pos.data(), fields, 0.75, VtuCompression::none);
+    EXPECT_LT(zlib.size(), raw.size());
+    EXPECT_NE(zlib.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+    const VtuSnapshot a = parse_vtu(zlib, "z.vtu"), b = parse_vtu(raw, "r.vtu");
+    ASSERT_EQ(a.n, n);
+    EXPECT_EQ(a.time, 0.75);
+    EXPECT_EQ(a.points, pos);
+    EXPECT_EQ(a.find("pressure")->values, p);
+    EXPECT_EQ(b.points, pos);
+    // A byte in the middle of the compressed data (well inside a piece of the points).
+    std::string bad = zlib;
+    const std::size_t data = bad.find('_', bad.find("<AppendedData")) + 1;
+    const std::size_t at = data + (bad.size() - data) / 2;
+    bad[at] = static_cast<char>(bad[at] ^ 0x5a);
+    EXPECT_THROW(parse_vtu(bad, "bad.vtu"), IoError) << n;
+  }
 }
 
 // Every prefix of a file is either an IoError or (cut only in the closing tags after the data)
 // the complete snapshot: the reader never reads past the end nor returns partial data.
 TEST(VtuReader, EveryTruncationIsAnErrorOrTheWholeSnapshot) {
-  const Sample s;
-  const std::string bytes = format_vtu(Sample::n, 2, s.pos2.data(), s.fields(), 0.5);
-  const VtuSnapshot full = parse_vtu(bytes, "full.vtu");
-  int errors = 0;
-  for (std::size_t len = 0; len < bytes.size(); ++len) {
-    try {
-      const VtuSnapshot r = parse_vtu(std::string_view(bytes).substr(0, len), "cut.vtu");
-      EXPECT_EQ(r.points, full.points) << len;
-      ASSERT_EQ(r.arrays.size(), full.arrays.size()) << len;
-    } catch (const IoError& e) {
-      EXPECT_NE(std::string(e.what()).find("cut.vtu"), std::string::npos);
-      ++errors;
+  for (const VtuCompression c : kBoth) {
+    SCOPED_TRACE(name_of(c));
+    const Sample s;
+    const std::string bytes = format_vtu(Sample::n, 2, s.pos2.data(), s.fields(), 0.5, c);
+    const VtuSnapshot full = parse_vtu(bytes, "full.vtu");
+    int errors = 0;
+    for (std::size_t len = 0; len < bytes.size(); ++len) {
+      try {
+        const VtuSnapshot r = parse_vtu(std::string_view(bytes).substr(0, len), "cut.vtu");
+        EXPECT_EQ(r.points, full.points) << len;
+        ASSERT_EQ(r.arrays.size(), full.arrays.size()) << len;
+      } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("cut.vtu"), std::string::npos);
+        ++errors;
+      }
     }
+    EXPECT_GT(errors, static_cast<int>(bytes.size()) - 40); // only the closing tags may go
   }
-  EXPECT_GT(errors, static_cast<int>(bytes.size()) - 40); // only the closing tags may go
 }
 
 TEST(VtuReader, RejectsAWrongBlockSizeAndForeignLayouts) {

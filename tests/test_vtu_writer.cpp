@@ -1,12 +1,14 @@
 // Tests of the .vtu writer and the .pvd series. The files are read back with a small reader
-// written here from the VTK XML format description, independent of the writer's code: it
-// checks that the tags nest, that the appended blocks follow each other exactly as the offsets
-// say, and compares every stored value bit by bit.
+// written here from the VTK XML format description, independent of the writer's code, its XML
+// parsed by pugixml: it checks the elements' places, that the appended blocks follow each other
+// exactly as the offsets say, and compares every stored value bit by bit. VTK's own readers judge
+// the files of whole runs too (python/tests/test_vtk_reads_output.py).
 #include "io/atomic_file.hpp"
 #include "io/pvd_series.hpp"
 #include "io/vtu_writer.hpp"
 
 #include <gtest/gtest.h>
+#include <pugixml.hpp>
 
 #include <algorithm>
 #include <bit>
@@ -39,107 +41,21 @@ struct TempDir : test::TempDir {
   TempDir() : test::TempDir("houle_vtu_") {}
 };
 
-// ---- a minimal XML tag reader -------------------------------------------------------------
+// ---- XML, by pugixml ----------------------------------------------------------------------
 
-struct Tag {
-  std::string name;
-  std::map<std::string, std::string> attributes; // values unescaped
-  bool closing = false;                          // </name>
-  bool self_closing = false;                     // <name .../>
-};
-
-std::string unescape(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size();) {
-    if (s[i] == '&') {
-      const std::size_t semi = s.find(';', i);
-      const std::string entity = s.substr(i, semi - i + 1);
-      if (entity == "&amp;")
-        out += '&';
-      else if (entity == "&lt;")
-        out += '<';
-      else if (entity == "&gt;")
-        out += '>';
-      else if (entity == "&quot;")
-        out += '"';
-      else if (entity == "&apos;")
-        out += '\'';
-      else
-        throw std::runtime_error("unknown entity " + entity);
-      i = semi + 1;
-    } else {
-      out += s[i++];
-    }
+/// The attributes of an element, by name (values unescaped by pugixml).
+std::map<std::string, std::string> attributes_of(const pugi::xml_node& node) {
+  std::map<std::string, std::string> out;
+  for (const pugi::xml_attribute a : node.attributes()) {
+    if (!out.emplace(a.name(), a.value()).second)
+      throw std::runtime_error(std::string("duplicate attribute ") + a.name());
   }
   return out;
 }
 
-Tag parse_tag(const std::string& body) { // body: text between '<' and '>'
-  Tag tag;
-  std::size_t i = 0;
-  if (body[0] == '/') {
-    tag.closing = true;
-    i = 1;
-  }
-  std::string text = body;
-  if (!text.empty() && text.back() == '/') {
-    tag.self_closing = true;
-    text.pop_back();
-  }
-  const std::size_t name_end = text.find_first_of(" \n\t", i);
-  tag.name = text.substr(i, name_end == std::string::npos ? std::string::npos : name_end - i);
-  i = name_end;
-  while (i != std::string::npos && i < text.size()) {
-    i = text.find_first_not_of(" \n\t", i);
-    if (i == std::string::npos) break;
-    const std::size_t eq = text.find('=', i);
-    if (eq == std::string::npos || eq + 1 >= text.size() || text[eq + 1] != '"') {
-      throw std::runtime_error("bad attribute in <" + body + ">");
-    }
-    const std::size_t close = text.find('"', eq + 2);
-    if (close == std::string::npos) throw std::runtime_error("unterminated attribute");
-    const std::string key = text.substr(i, eq - i);
-    if (!tag.attributes.emplace(key, unescape(text.substr(eq + 2, close - eq - 2))).second) {
-      throw std::runtime_error("duplicate attribute " + key);
-    }
-    i = close + 1;
-  }
-  return tag;
-}
-
-/// Reads the tags of `text` (markup only, no character data but whitespace), checking that
-/// they nest; `stack` carries open elements across calls. `on_tag` sees each opening tag with
-/// the name of its parent element.
-template <class F>
-void read_tags(const std::string& text, std::vector<std::string>& stack, F on_tag) {
-  std::size_t i = 0;
-  while (true) {
-    const std::size_t lt = text.find('<', i);
-    const std::string between =
-        text.substr(i, lt == std::string::npos ? std::string::npos : lt - i);
-    if (between.find_first_not_of(" \n\t") != std::string::npos) {
-      throw std::runtime_error("unexpected character data '" + between + "'");
-    }
-    if (lt == std::string::npos) return;
-    const std::size_t gt = text.find('>', lt);
-    if (gt == std::string::npos) throw std::runtime_error("unterminated tag");
-    const std::string body = text.substr(lt + 1, gt - lt - 1);
-    i = gt + 1;
-    if (body.starts_with("?xml")) {
-      if (!stack.empty() || lt != 0) throw std::runtime_error("misplaced XML declaration");
-      continue;
-    }
-    const Tag tag = parse_tag(body);
-    if (tag.closing) {
-      if (stack.empty() || stack.back() != tag.name) {
-        throw std::runtime_error("mismatched </" + tag.name + ">");
-      }
-      stack.pop_back();
-      continue;
-    }
-    on_tag(tag, stack.empty() ? std::string() : stack.back());
-    if (!tag.self_closing) stack.push_back(tag.name);
-  }
+void parse(pugi::xml_document& doc, const std::string& text) {
+  const pugi::xml_parse_result r = doc.load_buffer(text.data(), text.size());
+  if (!r) throw std::runtime_error(std::string("XML: ") + r.description());
 }
 
 // ---- the .vtu reader ----------------------------------------------------------------------
@@ -172,34 +88,43 @@ Vtu read_vtu(const fs::path& path) {
   const std::size_t data = underscore + 1;
 
   Vtu vtu;
-  std::vector<std::string> stack;
   struct Pending {
     std::string name;
     std::uint64_t offset;
   };
   std::vector<Pending> pending;
-  read_tags(text.substr(0, underscore), stack, [&](const Tag& tag, const std::string& parent) {
-    if (tag.name == "VTKFile") vtu.vtkfile = tag.attributes;
-    if (tag.name == "Piece") {
-      vtu.points = std::stoull(tag.attributes.at("NumberOfPoints"));
-      vtu.cells = std::stoull(tag.attributes.at("NumberOfCells"));
+  // The markup before the data, closed as the data would close it, is a whole document.
+  pugi::xml_document doc;
+  parse(doc, text.substr(0, m) + "</VTKFile>");
+  const pugi::xml_node file = doc.child("VTKFile");
+  if (!file || file.next_sibling()) throw std::runtime_error("not one <VTKFile>");
+  vtu.vtkfile = attributes_of(file);
+  const pugi::xml_node grid = file.child("UnstructuredGrid");
+  const pugi::xml_node piece = grid.child("Piece");
+  if (!piece || piece.next_sibling("Piece")) throw std::runtime_error("not one <Piece>");
+  vtu.points = std::stoull(piece.attribute("NumberOfPoints").value());
+  vtu.cells = std::stoull(piece.attribute("NumberOfCells").value());
+  const auto add_arrays = [&](const pugi::xml_node& parent) {
+    for (const pugi::xml_node node : parent.children()) {
+      if (std::string(node.name()) != "DataArray")
+        throw std::runtime_error(std::string("unexpected <") + node.name() + ">");
+      const auto attrs = attributes_of(node);
+      if (attrs.at("format") != "appended") throw std::runtime_error("not appended");
+      Array a;
+      a.parent = parent.name();
+      a.type = attrs.at("type");
+      if (auto it = attrs.find("NumberOfComponents"); it != attrs.end()) {
+        a.components = std::stoi(it->second);
+      }
+      const std::string name = attrs.at("Name");
+      if (!vtu.arrays.emplace(name, a).second) throw std::runtime_error("duplicate " + name);
+      if (a.parent == "PointData") vtu.point_data_order.push_back(name);
+      pending.push_back({name, std::stoull(attrs.at("offset"))});
     }
-    if (tag.name != "DataArray") return;
-    if (tag.attributes.at("format") != "appended") throw std::runtime_error("not appended");
-    Array a;
-    a.parent = parent;
-    a.type = tag.attributes.at("type");
-    if (auto it = tag.attributes.find("NumberOfComponents"); it != tag.attributes.end()) {
-      a.components = std::stoi(it->second);
-    }
-    const std::string name = tag.attributes.at("Name");
-    if (!vtu.arrays.emplace(name, a).second) throw std::runtime_error("duplicate " + name);
-    if (parent == "PointData") vtu.point_data_order.push_back(name);
-    pending.push_back({name, std::stoull(tag.attributes.at("offset"))});
-  });
-  if (stack != std::vector<std::string>{"VTKFile", "AppendedData"}) {
-    throw std::runtime_error("appended data not directly inside <VTKFile>");
-  }
+  };
+  add_arrays(grid.child("FieldData"));
+  for (const char* section : {"PointData", "Points", "Cells"})
+    add_arrays(piece.child(section));
 
   // The blocks must tile the appended section exactly: sorted by offset, each starts where the
   // previous one ended, and the last one ends where the closing markup begins.
@@ -220,10 +145,6 @@ Vtu read_vtu(const fs::path& path) {
   if (text.compare(data + expected, std::string::npos, "\n  </AppendedData>\n</VTKFile>\n") != 0) {
     throw std::runtime_error("the data does not end where the last block says");
   }
-  read_tags(text.substr(data + expected), stack, [](const Tag& tag, const std::string&) {
-    throw std::runtime_error("unexpected <" + tag.name + "> after the data");
-  });
-  if (!stack.empty()) throw std::runtime_error("unclosed <" + stack.back() + ">");
   return vtu;
 }
 
@@ -531,17 +452,17 @@ TEST(VtuWriter, PathThatIsADirectoryThrowsIoErrorAndLeavesNoTmp) {
 namespace {
 
 std::vector<PvdSeries::Entry> read_pvd(const fs::path& path) {
+  pugi::xml_document doc;
+  parse(doc, read_all(path));
+  const pugi::xml_node file = doc.child("VTKFile");
+  if (std::string(file.attribute("type").value()) != "Collection")
+    throw std::runtime_error("not a Collection");
   std::vector<PvdSeries::Entry> entries;
-  std::vector<std::string> stack;
-  std::map<std::string, std::string> vtkfile;
-  read_tags(read_all(path), stack, [&](const Tag& tag, const std::string& parent) {
-    if (tag.name == "VTKFile") vtkfile = tag.attributes;
-    if (tag.name != "DataSet") return;
-    if (parent != "Collection") throw std::runtime_error("DataSet outside Collection");
-    entries.push_back({std::stod(tag.attributes.at("timestep")), tag.attributes.at("file")});
-  });
-  if (!stack.empty()) throw std::runtime_error("unclosed <" + stack.back() + ">");
-  if (vtkfile.at("type") != "Collection") throw std::runtime_error("not a Collection");
+  for (const pugi::xml_node node : file.child("Collection").children()) {
+    if (std::string(node.name()) != "DataSet") throw std::runtime_error("not a DataSet");
+    entries.push_back(
+        {std::stod(node.attribute("timestep").value()), node.attribute("file").value()});
+  }
   return entries;
 }
 

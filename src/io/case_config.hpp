@@ -127,6 +127,7 @@ struct OutputSpec {
   std::string dir = "out";
   double interval = 0.0;             ///< s between particle (VTU) outputs; 0 = t_end / 20
   std::vector<std::string> fields;   ///< empty = every field
+  std::string compression = "none";  ///< "none" | "zlib": how the VTU snapshots' data is stored
   double probe_interval = 0.0;       ///< s between probe samples; 0 = every output interval / 10
   double gauge_interval = 0.0;       ///< s between gauge samples; 0 = like probe_interval
   double diagnostics_interval = 0.0; ///< s between diagnostics rows; 0 = like probe_interval

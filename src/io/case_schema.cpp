@@ -408,6 +408,17 @@ std::vector<KeySpec> make_listed_keys() {
            .description = "particle fields written besides the position (always written); an "
                           "empty list means every field",
            .choices = {"velocity", "density", "pressure", "mass", "id"}}),
+      bind<&OutputSpec::compression>(
+          {.section = "output",
+           .key = "compression",
+           .kind = KeyKind::Choice,
+           .default_text = "\"none\"",
+           .description = "how the particle snapshots (VTU) store their data: \"none\", raw "
+                          "bytes, or \"zlib\", VTK's standard compressed blocks "
+                          "(vtkZLibDataCompressor), which ParaView opens as it is: about 0.35 "
+                          "(3D) to 0.6 (2D) of the size for several times the write time "
+                          "(docs/running.md, \"Compressed snapshots\")",
+           .choices = {"none", "zlib"}}),
       bind<&OutputSpec::probe_interval>(
           {.section = "output",
            .key = "probe_interval",

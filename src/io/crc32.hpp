@@ -1,8 +1,8 @@
 #pragma once
-// CRC-32 (ISO-HDLC / IEEE 802.3: reflected polynomial 0xEDB88320, initial value and final xor
-// 0xFFFFFFFF), the checksum of checkpoint files. It detects every burst error of up to 32 bits and
-// any truncation or corruption of a file with probability 1 - 2^-32. Its check value, the CRC of
-// the nine bytes "123456789", is 0xCBF43926.
+// CRC-32 (computed by zlib; ISO-HDLC / IEEE 802.3: reflected polynomial 0xEDB88320, initial value
+// and final xor 0xFFFFFFFF), the checksum of checkpoint files. It detects every burst error of up
+// to 32 bits and any truncation or corruption of a file with probability 1 - 2^-32. Its check
+// value, the CRC of the nine bytes "123456789", is 0xCBF43926.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>

@@ -2,7 +2,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/vtu_reader.hpp"
-#include "io/xml_tags.hpp"
+#include "io/xml_document.hpp"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -14,23 +14,22 @@ std::vector<PvdSeries::Entry> read_pvd(const std::filesystem::path& path) {
   const auto fail = [&](const std::string& what) -> IoError {
     return IoError(fmt::format("cannot read '{}': {}", path.string(), what));
   };
-  const std::vector<xml::Tag> tags = xml::parse_file_tags(path, text);
-  bool collection = false;
+  pugi::xml_document doc;
+  parse_xml(doc, text, path);
+  const pugi::xml_node file = doc.child("VTKFile");
+  if (!file || attribute(file, "type") != "Collection") throw fail("not a .pvd collection");
   std::vector<PvdSeries::Entry> entries;
-  for (const xml::Tag& t : tags) {
-    if (t.name == "VTKFile" && t.get("type") == "Collection") collection = true;
-    if (t.name != "DataSet") continue;
-    const auto ts = t.get("timestep");
-    const auto file = t.get("file");
+  for (const pugi::xml_node set : file.child("Collection").children("DataSet")) {
+    const std::string_view ts = attribute(set, "timestep");
+    const std::string_view name = attribute(set, "file");
+    if (ts.empty() || name.empty()) throw fail("a DataSet lacks timestep or file");
     double time = 0.0;
-    if (!ts || !file || file->empty()) throw fail("a DataSet lacks timestep or file");
-    const auto [ptr, ec] = std::from_chars(ts->data(), ts->data() + ts->size(), time);
-    if (ec != std::errc{} || ptr != ts->data() + ts->size()) {
-      throw fail(fmt::format("DataSet timestep \"{}\" is not a number", *ts));
+    const auto [ptr, ec] = std::from_chars(ts.data(), ts.data() + ts.size(), time);
+    if (ec != std::errc{} || ptr != ts.data() + ts.size()) {
+      throw fail(fmt::format("DataSet timestep \"{}\" is not a number", ts));
     }
-    entries.push_back({time, std::string(*file)});
+    entries.push_back({time, std::string(name)});
   }
-  if (!collection) throw fail("not a .pvd collection");
   return entries;
 }
 

@@ -1,7 +1,7 @@
 #include "io/pvtu_reader.hpp"
 
 #include "io/atomic_file.hpp"
-#include "io/xml_tags.hpp"
+#include "io/xml_document.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -15,33 +15,31 @@ PvtuFile parse_pvtu(std::string_view text, const std::filesystem::path& path) {
   const auto fail = [&](const std::string& what) -> IoError {
     return IoError(fmt::format("cannot read '{}': {}", path.string(), what));
   };
-  const std::vector<xml::Tag> tags = xml::parse_file_tags(path, text);
-  const auto file =
-      std::find_if(tags.begin(), tags.end(), [](const xml::Tag& t) { return t.name == "VTKFile"; });
-  if (file == tags.end() || file->get("type") != "PUnstructuredGrid")
+  pugi::xml_document doc;
+  parse_xml(doc, text, path);
+  const pugi::xml_node file = doc.child("VTKFile");
+  if (!file || attribute(file, "type") != "PUnstructuredGrid")
     throw fail("not a .pvtu (no <VTKFile type=\"PUnstructuredGrid\">)");
+  const pugi::xml_node grid = file.child("PUnstructuredGrid");
   PvtuFile f;
-  std::string section;
-  for (const xml::Tag& t : tags) {
-    if (t.name == "PPointData" || t.name == "PPoints") {
-      if (!t.self_closing) section = t.closing ? "" : t.name;
-    } else if (t.name == "PDataArray" && section == "PPointData") {
-      PvtuArray a;
-      a.name = std::string(t.get("Name").value_or(""));
-      a.type = std::string(t.get("type").value_or(""));
-      if (a.name.empty()) throw fail("a PDataArray has no Name");
-      const std::string_view c = t.get("NumberOfComponents").value_or("1");
-      const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), a.components);
-      if (ec != std::errc{} || ptr != c.data() + c.size() || a.components < 1)
-        throw fail(fmt::format("array '{}' has NumberOfComponents=\"{}\"", a.name, c));
-      for (const PvtuArray& b : f.arrays)
-        if (b.name == a.name) throw fail(fmt::format("two arrays are called '{}'", a.name));
-      f.arrays.push_back(std::move(a));
-    } else if (t.name == "Piece" && !t.closing) {
-      const auto source = t.get("Source");
-      if (!source || source->empty()) throw fail("a <Piece> has no Source");
-      f.pieces.push_back(path.parent_path() / std::string(*source));
-    }
+  for (const pugi::xml_node array : grid.child("PPointData").children("PDataArray")) {
+    PvtuArray a;
+    a.name = attribute(array, "Name");
+    a.type = attribute(array, "type");
+    if (a.name.empty()) throw fail("a PDataArray has no Name");
+    const pugi::xml_attribute comps = array.attribute("NumberOfComponents");
+    const std::string_view c = comps ? comps.as_string() : "1";
+    const auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), a.components);
+    if (ec != std::errc{} || ptr != c.data() + c.size() || a.components < 1)
+      throw fail(fmt::format("array '{}' has NumberOfComponents=\"{}\"", a.name, c));
+    for (const PvtuArray& b : f.arrays)
+      if (b.name == a.name) throw fail(fmt::format("two arrays are called '{}'", a.name));
+    f.arrays.push_back(std::move(a));
+  }
+  for (const pugi::xml_node piece : grid.children("Piece")) {
+    const std::string_view source = attribute(piece, "Source");
+    if (source.empty()) throw fail("a <Piece> has no Source");
+    f.pieces.push_back(path.parent_path() / std::string(source));
   }
   if (f.pieces.empty()) throw fail("no <Piece>");
   return f;

@@ -1,7 +1,7 @@
 #include "io/vtu_reader.hpp"
 
 #include "io/atomic_file.hpp"
-#include "io/xml_tags.hpp"
+#include "io/xml_document.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -11,6 +11,10 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <zlib.h>
 
 namespace houle {
 
@@ -49,68 +53,123 @@ public:
     throw IoError(fmt::format("cannot read '{}': {}", source_, what));
   }
 
-  std::uint64_t parse_count(const xml::Tag& tag, std::string_view key) const {
-    const auto text = tag.get(key);
-    if (!text) fail(fmt::format("<{}> has no {}", tag.name, key));
+  std::uint64_t parse_count(const pugi::xml_node& node, const char* key) const {
+    const pugi::xml_attribute a = node.attribute(key);
+    if (!a) fail(fmt::format("<{}> has no {}", node.name(), key));
+    const std::string_view text = a.as_string();
     std::uint64_t v = 0;
-    const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
-    if (ec != std::errc{} || ptr != text->data() + text->size()) {
-      fail(fmt::format("<{}> has {}=\"{}\", not a non-negative integer", tag.name, key, *text));
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc{} || ptr != text.data() + text.size()) {
+      fail(fmt::format("<{}> has {}=\"{}\", not a non-negative integer", node.name(), key, text));
     }
     return v;
   }
 
-  ArrayRef array_ref(const xml::Tag& tag, std::uint64_t tuples) const {
+  ArrayRef array_ref(const pugi::xml_node& node, std::uint64_t tuples) const {
     ArrayRef a;
-    a.name = std::string(tag.get("Name").value_or(""));
-    a.type = std::string(tag.get("type").value_or(""));
+    a.name = attribute(node, "Name");
+    a.type = attribute(node, "type");
     if (type_size(a.type) == 0) {
       fail(fmt::format("array '{}' has type '{}'; expected Float64, Float32, Int32, UInt32, Int64 "
                        "or UInt8",
                        a.name, a.type));
     }
-    if (tag.get("format").value_or("") != "appended") {
+    if (attribute(node, "format") != "appended") {
       fail(fmt::format("array '{}' is not in the appended format", a.name));
     }
-    if (tag.get("NumberOfComponents")) {
-      const std::uint64_t c = parse_count(tag, "NumberOfComponents");
+    if (node.attribute("NumberOfComponents")) {
+      const std::uint64_t c = parse_count(node, "NumberOfComponents");
       if (c < 1 || c > 9) fail(fmt::format("array '{}' has {} components", a.name, c));
       a.components = static_cast<int>(c);
     }
-    a.offset = parse_count(tag, "offset");
-    a.tuples = tag.get("NumberOfTuples") ? parse_count(tag, "NumberOfTuples") : tuples;
+    a.offset = parse_count(node, "offset");
+    a.tuples = node.attribute("NumberOfTuples") ? parse_count(node, "NumberOfTuples") : tuples;
     return a;
   }
 
-  /// Checks that the block of `a` has a header saying exactly tuples * components values and
-  /// lies inside the file; returns its byte count.
-  std::uint64_t check_block(const ArrayRef& a) const {
-    const std::size_t size = type_size(a.type);
-    if (a.offset > data_.size() || data_.size() - a.offset < sizeof(std::uint64_t)) {
+  /// The UInt64 header word k of the block at `offset`, checked to lie inside the file.
+  std::uint64_t header_word(const ArrayRef& a, std::uint64_t k) const {
+    const std::uint64_t w = sizeof(std::uint64_t);
+    if (a.offset > data_.size() || (data_.size() - a.offset) / w <= k) {
       fail(fmt::format("array '{}' starts past the end of the file (truncated?)", a.name));
     }
-    std::uint64_t bytes = 0;
-    std::memcpy(&bytes, data_.data() + a.offset, sizeof(bytes));
-    const std::uint64_t available = data_.size() - a.offset - sizeof(std::uint64_t);
-    const std::uint64_t per_tuple = size * static_cast<std::uint64_t>(a.components);
+    std::uint64_t v = 0;
+    std::memcpy(&v, data_.data() + a.offset + k * w, w);
+    return v;
+  }
+
+  /// The bytes the array must hold: its tuples times the size of a tuple, or a failure where the
+  /// block holds any other count.
+  std::uint64_t expect_bytes(const ArrayRef& a, std::uint64_t bytes) const {
+    const std::uint64_t per_tuple = type_size(a.type) * static_cast<std::uint64_t>(a.components);
     // a.tuples comes from the file: compare by division so that nothing overflows.
     if (bytes % per_tuple != 0 || bytes / per_tuple != a.tuples) {
       fail(fmt::format("array '{}' holds {} bytes, expected {} tuples of {} bytes", a.name, bytes,
                        a.tuples, per_tuple));
     }
-    if (bytes > available) {
-      fail(fmt::format("array '{}' runs past the end of the file (truncated?)", a.name));
-    }
     return bytes;
   }
 
-  /// Decodes the block of `a` from the appended data into doubles, after check_block.
+  /// The block of `a` as raw bytes (decompressed where the file is compressed), after checking
+  /// every size in its header against the array and the file.
+  std::string_view raw_block(const ArrayRef& a, std::string& scratch) const {
+    const std::uint64_t w = sizeof(std::uint64_t);
+    if (!compressed_) {
+      const std::uint64_t bytes = expect_bytes(a, header_word(a, 0));
+      if (bytes > data_.size() - a.offset - w) {
+        fail(fmt::format("array '{}' runs past the end of the file (truncated?)", a.name));
+      }
+      return data_.substr(a.offset + w, bytes);
+    }
+    // vtkZLibDataCompressor's layout: [blocks][block size][last block's size, 0 if full]
+    // [compressed size of each block], then the compressed blocks one after the other.
+    const std::uint64_t blocks = header_word(a, 0);
+    const std::uint64_t block_size = header_word(a, 1);
+    const std::uint64_t last = header_word(a, 2);
+    if (blocks > data_.size() / w) fail(fmt::format("array '{}' has {} blocks", a.name, blocks));
+    if (blocks > 0 && (block_size == 0 || last > block_size ||
+                       block_size > std::numeric_limits<std::uint64_t>::max() / blocks))
+      fail(fmt::format("array '{}' has blocks of {} bytes, the last of {}", a.name, block_size,
+                       last));
+    const std::uint64_t total =
+        blocks == 0 ? 0 : (blocks - 1) * block_size + (last != 0 ? last : block_size);
+    expect_bytes(a, total);
+    if (blocks > 0) header_word(a, 3 + blocks - 1); // the whole header is inside the file
+    std::uint64_t at = a.offset + (3 + blocks) * w;
+    scratch.assign(static_cast<std::size_t>(total), '\0');
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const std::uint64_t size = header_word(a, 3 + b);
+      if (size > data_.size() - std::min<std::uint64_t>(at, data_.size())) {
+        fail(fmt::format("array '{}' runs past the end of the file (truncated?)", a.name));
+      }
+      const std::uint64_t want = b + 1 == blocks && last != 0 ? last : block_size;
+      uLongf got = static_cast<uLongf>(want);
+      const int rc =
+          uncompress(reinterpret_cast<Bytef*>(scratch.data() + b * block_size), &got,
+                     reinterpret_cast<const Bytef*>(data_.data() + at), static_cast<uLong>(size));
+      if (rc != Z_OK || got != want) {
+        fail(fmt::format("array '{}': block {} does not decompress to {} bytes (zlib: {})", a.name,
+                         b, want, rc == Z_OK ? "wrong size" : zError(rc)));
+      }
+      at += size;
+    }
+    return scratch;
+  }
+
+  /// Checks the block of `a` (sizes, bounds, and that it decompresses) without keeping it.
+  void check_block(const ArrayRef& a) const {
+    std::string scratch;
+    raw_block(a, scratch);
+  }
+
+  /// Decodes the block of `a` into doubles.
   std::vector<double> block(const ArrayRef& a) const {
     const std::size_t size = type_size(a.type);
-    const std::uint64_t bytes = check_block(a);
-    const std::size_t count = static_cast<std::size_t>(bytes / size);
+    std::string scratch;
+    const std::string_view bytes = raw_block(a, scratch);
+    const std::size_t count = bytes.size() / size;
     std::vector<double> out(count);
-    const char* src = data_.data() + a.offset + sizeof(std::uint64_t);
+    const char* src = bytes.data();
     if (a.type == "Float64")
       decode<double>(src, count, out.data());
     else if (a.type == "Float32")
@@ -134,55 +193,51 @@ public:
     if (underscore == std::string_view::npos) fail("the <AppendedData> section has no '_' mark");
     data_ = bytes_.substr(underscore + 1);
 
-    const std::vector<xml::Tag> tags = xml::parse_file_tags(source_, bytes_.substr(0, appended));
-    const auto file = std::find_if(tags.begin(), tags.end(),
-                                   [](const xml::Tag& t) { return t.name == "VTKFile"; });
-    if (file == tags.end()) fail("no <VTKFile> tag");
-    if (file->get("type") != "UnstructuredGrid" || file->get("byte_order") != "LittleEndian" ||
-        file->get("header_type") != "UInt64") {
+    // The XML before the binary data, closed where the data would have closed it, is a whole
+    // document: pugixml parses it.
+    std::string header(bytes_.substr(0, appended));
+    header += "</VTKFile>";
+    pugi::xml_document doc;
+    parse_xml(doc, header, source_);
+    const pugi::xml_node file = doc.child("VTKFile");
+    if (!file) fail("no <VTKFile> tag");
+    if (attribute(file, "type") != "UnstructuredGrid" ||
+        attribute(file, "byte_order") != "LittleEndian" ||
+        attribute(file, "header_type") != "UInt64") {
       fail("not a LittleEndian UnstructuredGrid with UInt64 headers (the layout houle writes)");
     }
+    const std::string_view compressor = attribute(file, "compressor");
+    if (!compressor.empty() && compressor != "vtkZLibDataCompressor") {
+      fail(fmt::format("compressor '{}'; expected none or vtkZLibDataCompressor", compressor));
+    }
+    compressed_ = !compressor.empty();
+    const pugi::xml_node grid = file.child("UnstructuredGrid");
 
     VtuSnapshot s;
-    std::vector<ArrayRef> point_data;
-    std::vector<ArrayRef> cells;
-    std::optional<ArrayRef> points, time;
-    bool have_piece = false;
-    std::string section; // the enclosing FieldData / PointData / Points / Cells
-    for (const xml::Tag& t : tags) {
-      if (t.name == "Piece" && !t.closing) {
-        if (have_piece) fail("more than one <Piece>");
-        have_piece = true;
-        s.n = static_cast<std::size_t>(parse_count(t, "NumberOfPoints"));
-        if (s.n > data_.size()) fail(fmt::format("NumberOfPoints={} exceeds the file size", s.n));
-      } else if (t.name == "FieldData" || t.name == "PointData" || t.name == "Points" ||
-                 t.name == "Cells") {
-        if (t.self_closing) continue;
-        section = t.closing ? "" : t.name;
-      } else if (t.name == "DataArray") {
-        if ((section == "PointData" || section == "Points") && !have_piece) {
-          fail("a DataArray comes before <Piece>");
-        }
-        if (section == "FieldData" && t.get("Name") == "TimeValue") {
-          time = array_ref(t, 1);
-        } else if (section == "PointData") {
-          point_data.push_back(array_ref(t, s.n));
-        } else if (section == "Points") {
-          if (points) fail("more than one Points array");
-          points = array_ref(t, s.n);
-        } else if (section == "Cells") {
-          cells.push_back(array_ref(t, s.n));
-        }
-      }
-    }
-    if (!have_piece) fail("no <Piece>");
-    if (!points) fail("no Points array");
+    std::optional<ArrayRef> time;
+    for (const pugi::xml_node a : grid.child("FieldData").children("DataArray"))
+      if (attribute(a, "Name") == "TimeValue") time = array_ref(a, 1);
+    const auto pieces = grid.children("Piece");
+    if (pieces.begin() == pieces.end()) fail("no <Piece>");
+    if (std::next(pieces.begin()) != pieces.end()) fail("more than one <Piece>");
+    const pugi::xml_node piece = *pieces.begin();
+    s.n = static_cast<std::size_t>(parse_count(piece, "NumberOfPoints"));
+    if (s.n > data_.size()) fail(fmt::format("NumberOfPoints={} exceeds the file size", s.n));
+    std::vector<ArrayRef> point_data, points, cells;
+    for (const pugi::xml_node a : piece.child("PointData").children("DataArray"))
+      point_data.push_back(array_ref(a, s.n));
+    for (const pugi::xml_node a : piece.child("Points").children("DataArray"))
+      points.push_back(array_ref(a, s.n));
+    for (const pugi::xml_node a : piece.child("Cells").children("DataArray"))
+      cells.push_back(array_ref(a, s.n));
+    if (points.empty()) fail("no Points array");
+    if (points.size() > 1) fail("more than one Points array");
     // The cells are not used, but a file cut short in them is still a damaged file.
     if (cells.size() != 3) fail("<Cells> does not hold connectivity, offsets and types");
     for (const ArrayRef& c : cells)
       check_block(c);
-    if (points->components != 3) fail("Points do not have 3 components");
-    s.points = block(*points);
+    if (points[0].components != 3) fail("Points do not have 3 components");
+    s.points = block(points[0]);
     if (time) {
       const std::vector<double> v = block(*time);
       if (v.size() != 1) fail("TimeValue does not hold one value");
@@ -201,6 +256,7 @@ public:
 private:
   std::string_view bytes_, data_;
   const std::string& source_;
+  bool compressed_ = false;
 };
 
 } // namespace

@@ -1,8 +1,10 @@
 #pragma once
 // Reading back the particle snapshots that io/vtu_writer writes (and only that layout): a VTK
 // XML UnstructuredGrid with every array in one raw appended block, header_type="UInt64",
-// LittleEndian. Values are returned as doubles, which is exact for every type the writer uses
-// (Float64, Float32, Int32, UInt32). The cells (one vertex per particle) are not read.
+// LittleEndian, each block as it is or compressed by zlib in VTK's layout
+// (compressor="vtkZLibDataCompressor"). The XML is parsed by pugixml (io/xml_document). Values are
+// returned as doubles, which is exact for every type the writer uses (Float64, Float32, Int32,
+// UInt32). The cells (one vertex per particle) are not read.
 //
 // Every size and offset is checked against the file before it is used, so a truncated or
 // corrupted file is an IoError naming the file and what is wrong, never a crash.

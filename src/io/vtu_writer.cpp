@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 #include <type_traits>
+#include <zlib.h>
 
 namespace houle {
 
@@ -151,43 +153,26 @@ std::string xml_escape_attribute(std::string_view text) {
   return out;
 }
 
-std::string format_vtu(std::size_t n, int dim, const double* positions,
-                       const std::vector<VtuField>& fields, double time) {
-  check_arguments(n, dim, positions, fields);
+namespace {
 
-  // Int32 cell arrays are half the size of Int64 ones; they suffice below 2^31 particles.
-  const bool small = n <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
-  const char* cell_int = small ? "Int32" : "Int64";
-  const std::size_t cell_int_size = small ? sizeof(std::int32_t) : sizeof(std::int64_t);
+/// The offsets of the appended blocks in writing order: TimeValue, the fields, Points,
+/// connectivity, offsets, types.
+struct BlockOffsets {
+  std::uint64_t time = 0;
+  std::vector<std::uint64_t> fields;
+  std::uint64_t points = 0, connectivity = 0, offsets = 0, types = 0;
+};
 
-  // First pass: the offset of every block in the appended section, in writing order
-  // (TimeValue, fields, Points, connectivity, offsets, types).
-  std::uint64_t offset = 0;
-  const auto reserve_block = [&offset](std::uint64_t bytes) {
-    const std::uint64_t at = offset;
-    offset += sizeof(Header) + bytes;
-    return at;
-  };
-  const std::uint64_t time_offset = reserve_block(sizeof(double));
-  std::vector<std::uint64_t> field_offsets;
-  field_offsets.reserve(fields.size());
-  for (const VtuField& f : fields) {
-    field_offsets.push_back(
-        reserve_block(n * static_cast<std::size_t>(f.components) * element_size(f.data)));
-  }
-  const std::uint64_t points_offset = reserve_block(n * 3 * sizeof(double));
-  const std::uint64_t connectivity_offset = reserve_block(n * cell_int_size);
-  const std::uint64_t offsets_offset = reserve_block(n * cell_int_size);
-  const std::uint64_t types_offset = reserve_block(n * sizeof(std::uint8_t));
-  const std::uint64_t data_bytes = offset;
-
+/// The XML before the appended data, up to and with its '_' mark.
+std::string format_header(std::size_t n, const std::vector<VtuField>& fields, const char* cell_int,
+                          const BlockOffsets& at, bool zlib, std::size_t reserve) {
   std::string out;
-  out.reserve(2048 + 128 * fields.size() + data_bytes);
+  out.reserve(2048 + 128 * fields.size() + reserve);
   auto it = std::back_inserter(out);
   fmt::format_to(it,
                  "<?xml version=\"1.0\"?>\n"
                  "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
-                 "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+                 "byte_order=\"LittleEndian\" header_type=\"UInt64\"{}>\n"
                  "  <UnstructuredGrid>\n"
                  "    <FieldData>\n"
                  "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
@@ -195,13 +180,13 @@ std::string format_vtu(std::size_t n, int dim, const double* positions,
                  "    </FieldData>\n"
                  "    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n"
                  "      <PointData>\n",
-                 time_offset, n, n);
+                 zlib ? " compressor=\"vtkZLibDataCompressor\"" : "", at.time, n, n);
   for (std::size_t k = 0; k < fields.size(); ++k) {
     const VtuField& f = fields[k];
     fmt::format_to(it,
                    "        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
                    "format=\"appended\" offset=\"{}\"/>\n",
-                   type_name(f.data), xml_escape_attribute(f.name), f.components, field_offsets[k]);
+                   type_name(f.data), xml_escape_attribute(f.name), f.components, at.fields[k]);
   }
   fmt::format_to(it,
                  "      </PointData>\n"
@@ -221,14 +206,17 @@ std::string format_vtu(std::size_t n, int dim, const double* positions,
                  "  </UnstructuredGrid>\n"
                  "  <AppendedData encoding=\"raw\">\n"
                  "   _",
-                 points_offset, cell_int, connectivity_offset, cell_int, offsets_offset,
-                 types_offset);
+                 at.points, cell_int, at.connectivity, cell_int, at.offsets, at.types);
+  return out;
+}
 
-  // Second pass: the raw data, written in place into the zero-filled tail of the buffer.
-  const std::size_t data_start = out.size();
-  out.resize(data_start + data_bytes);
-  char* dst = out.data() + data_start;
+constexpr const char* kFooter = "\n  </AppendedData>\n</VTKFile>\n";
 
+/// The raw appended data (each block its UInt64 byte count and its bytes) into the zero-filled
+/// `bytes` bytes at `dst`, in BlockOffsets' order.
+void fill_raw(char* dst, std::size_t bytes, std::size_t n, int dim, const double* positions,
+              const std::vector<VtuField>& fields, double time, bool small) {
+  char* const end = dst + bytes;
   dst = put_header(dst, sizeof(double));
   std::memcpy(dst, &time, sizeof(double));
   dst += sizeof(double);
@@ -247,17 +235,135 @@ std::string format_vtu(std::size_t n, int dim, const double* positions,
   dst = put_header(dst, n * sizeof(std::uint8_t));
   if (n > 0) std::memset(dst, kVtkVertex, n);
   dst += n;
-  if (dst != out.data() + out.size()) {
+  if (dst != end) {
     throw std::logic_error("format_vtu: appended data size mismatch"); // a bug in this file
   }
+}
 
-  out += "\n  </AppendedData>\n</VTKFile>\n";
+/// VTK's compressed block size (vtkDataCompressor's default), bytes of raw data per zlib stream.
+constexpr std::size_t kZlibBlock = 32768;
+/// zlib's fastest level: on particle data (doubles) the higher levels save a few per cent of the
+/// size for several times the time (docs/running.md, "Compressed snapshots").
+constexpr int kZlibLevel = Z_BEST_SPEED;
+
+/// The raw blocks at `starts` (each at its UInt64 byte count) in `raw` re-encoded in VTK's zlib
+/// layout: per block [pieces][piece size][last piece's size, 0 if full][compressed size of each
+/// piece] and the compressed pieces. Returns the encoded data; `starts` become their offsets in
+/// it. The pieces of every block are compressed in parallel.
+std::string compress_blocks(const std::string& raw, std::vector<std::uint64_t>& starts) {
+  struct Piece {
+    std::size_t block, from, size;
+    std::string out;
+  };
+  std::vector<Piece> pieces;
+  std::vector<std::size_t> first(starts.size() + 1, 0);
+  std::vector<std::uint64_t> sizes(starts.size());
+  for (std::size_t b = 0; b < starts.size(); ++b) {
+    std::memcpy(&sizes[b], raw.data() + starts[b], sizeof(Header));
+    first[b] = pieces.size();
+    for (std::uint64_t at = 0; at < sizes[b]; at += kZlibBlock) {
+      pieces.push_back(
+          {b,
+           static_cast<std::size_t>(starts[b] + sizeof(Header) + at),
+           static_cast<std::size_t>(std::min<std::uint64_t>(kZlibBlock, sizes[b] - at)),
+           {}});
+    }
+  }
+  first[starts.size()] = pieces.size();
+  bool failed = false;
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(pieces.size());
+#pragma omp parallel for schedule(dynamic, 8) reduction(|| : failed)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    Piece& p = pieces[static_cast<std::size_t>(k)];
+    uLongf len = compressBound(static_cast<uLong>(p.size));
+    p.out.resize(len);
+    const int rc = compress2(reinterpret_cast<Bytef*>(p.out.data()), &len,
+                             reinterpret_cast<const Bytef*>(raw.data() + p.from),
+                             static_cast<uLong>(p.size), kZlibLevel);
+    failed = failed || rc != Z_OK;
+    p.out.resize(len);
+  }
+  if (failed) throw std::runtime_error("format_vtu: zlib failed to compress a block");
+  std::string out;
+  for (std::size_t b = 0; b < starts.size(); ++b) {
+    starts[b] = out.size();
+    const std::uint64_t count_b = first[b + 1] - first[b];
+    const std::uint64_t words[3] = {count_b, kZlibBlock, sizes[b] % kZlibBlock};
+    out.append(reinterpret_cast<const char*>(words), sizeof(words));
+    for (std::size_t k = first[b]; k < first[b + 1]; ++k) {
+      const std::uint64_t c = pieces[k].out.size();
+      out.append(reinterpret_cast<const char*>(&c), sizeof(c));
+    }
+    for (std::size_t k = first[b]; k < first[b + 1]; ++k)
+      out += pieces[k].out;
+  }
+  return out;
+}
+
+} // namespace
+
+std::string format_vtu(std::size_t n, int dim, const double* positions,
+                       const std::vector<VtuField>& fields, double time,
+                       VtuCompression compression) {
+  check_arguments(n, dim, positions, fields);
+
+  // Int32 cell arrays are half the size of Int64 ones; they suffice below 2^31 particles.
+  const bool small = n <= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
+  const char* cell_int = small ? "Int32" : "Int64";
+  const std::size_t cell_int_size = small ? sizeof(std::int32_t) : sizeof(std::int64_t);
+
+  // The offset of every raw block in the appended section, in writing order.
+  std::uint64_t offset = 0;
+  const auto reserve_block = [&offset](std::uint64_t bytes) {
+    const std::uint64_t at = offset;
+    offset += sizeof(Header) + bytes;
+    return at;
+  };
+  BlockOffsets at;
+  at.time = reserve_block(sizeof(double));
+  at.fields.reserve(fields.size());
+  for (const VtuField& f : fields) {
+    at.fields.push_back(
+        reserve_block(n * static_cast<std::size_t>(f.components) * element_size(f.data)));
+  }
+  at.points = reserve_block(n * 3 * sizeof(double));
+  at.connectivity = reserve_block(n * cell_int_size);
+  at.offsets = reserve_block(n * cell_int_size);
+  at.types = reserve_block(n * sizeof(std::uint8_t));
+  const std::uint64_t data_bytes = offset;
+
+  if (compression == VtuCompression::none) {
+    // The raw data written in place into the zero-filled tail of the buffer.
+    std::string out = format_header(n, fields, cell_int, at, false, data_bytes);
+    const std::size_t data_start = out.size();
+    out.resize(data_start + data_bytes);
+    fill_raw(out.data() + data_start, data_bytes, n, dim, positions, fields, time, small);
+    out += kFooter;
+    return out;
+  }
+  std::string raw(data_bytes, '\0');
+  fill_raw(raw.data(), data_bytes, n, dim, positions, fields, time, small);
+  std::vector<std::uint64_t> starts{at.time};
+  starts.insert(starts.end(), at.fields.begin(), at.fields.end());
+  starts.insert(starts.end(), {at.points, at.connectivity, at.offsets, at.types});
+  const std::string data = compress_blocks(raw, starts);
+  at.time = starts[0];
+  std::copy(starts.begin() + 1, starts.begin() + 1 + static_cast<std::ptrdiff_t>(fields.size()),
+            at.fields.begin());
+  const std::size_t k = 1 + fields.size();
+  at.points = starts[k];
+  at.connectivity = starts[k + 1];
+  at.offsets = starts[k + 2];
+  at.types = starts[k + 3];
+  std::string out = format_header(n, fields, cell_int, at, true, data.size());
+  out += data;
+  out += kFooter;
   return out;
 }
 
 void write_vtu(const std::filesystem::path& path, std::size_t n, int dim, const double* positions,
-               const std::vector<VtuField>& fields, double time) {
-  write_file_atomic(path, format_vtu(n, dim, positions, fields, time));
+               const std::vector<VtuField>& fields, double time, VtuCompression compression) {
+  write_file_atomic(path, format_vtu(n, dim, positions, fields, time, compression));
 }
 
 } // namespace houle

@@ -15,7 +15,8 @@ std::string restart_case_text(CaseConfig c) {
   c.output.checkpoint_interval = 0.0;
   c.output.checkpoint_wall_interval = 0.0;
   c.output.checkpoint_keep = 1;
-  c.parallel = ParallelSpec{}; // how the work is shared does not change the physics
+  c.output.compression = "none"; // how the snapshots are stored does not change the physics
+  c.parallel = ParallelSpec{};   // how the work is shared does not change the physics
   std::string text = to_toml(c);
   for (const WallSpec& w : c.walls) {
     const MotionSpec& m = w.motion;

@@ -516,7 +516,7 @@ private:
     const auto& comm = parallel::Communicator::world();
     if (comm.size() == 1) {
       own_file(name);
-      write_vtu(opt_.out_dir / name, n, D, flat(p.pos), fields, solver_.time());
+      write_vtu(opt_.out_dir / name, n, D, flat(p.pos), fields, solver_.time(), compression());
     } else {
       std::vector<std::string> pieces;
       for (int r = 0; r < comm.size(); ++r)
@@ -527,7 +527,7 @@ private:
       own_file(pvtu_name(field_.next));
       comm.barrier();
       write_vtu(opt_.out_dir / pieces[static_cast<std::size_t>(comm.rank())], n, D, flat(p.pos),
-                fields, solver_.time());
+                fields, solver_.time(), compression());
       comm.barrier(); // every piece is on disk before the .pvtu names it
       name = pvtu_name(field_.next);
       if (root_) write_pvtu(opt_.out_dir / name, fields, pieces);
@@ -535,6 +535,10 @@ private:
     if (root_) pvd_->add(solver_.time(), name);
     ++field_.next;
     flush_series();
+  }
+
+  VtuCompression compression() const {
+    return c_.output.compression == "zlib" ? VtuCompression::zlib : VtuCompression::none;
   }
 
   void flush_series() {

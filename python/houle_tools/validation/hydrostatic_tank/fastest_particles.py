@@ -1,5 +1,5 @@
 """Where the noise of a still tank is: the smallest pressure and the fastest particles of one
-houle snapshot (.vtu, raw appended data as houle writes it).
+houle snapshot (.vtu, read by houle_tools.vtu_reader).
 Usage: PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.hydrostatic_tank.fastest_particles \
 OUT/particles_000005.vtu [N]"""
 import sys
