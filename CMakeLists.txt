@@ -121,7 +121,8 @@ if(HOULE_BUILD_TESTS)
   file(GLOB HOULE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(houle_tests ${HOULE_TEST_SOURCES})
   target_compile_options(houle_tests PRIVATE ${HOULE_WARNINGS})
-  target_link_libraries(houle_tests PRIVATE houle_lib GTest::gtest GTest::gtest_main pugixml::pugixml)
+  target_link_libraries(houle_tests PRIVATE houle_lib GTest::gtest GTest::gtest_main pugixml::pugixml
+    ZLIB::ZLIB)
   target_compile_definitions(houle_tests PRIVATE
     HOULE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HOULE_BINARY="$<TARGET_FILE:houle>")
   add_dependencies(houle_tests houle)

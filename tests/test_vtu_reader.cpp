@@ -124,9 +124,8 @@ TEST(VtuReader, ReadsAnEmptySnapshot) {
 }
 
 // Arrays of several compressed pieces (VTK's 32 KiB): one that ends in a partial piece, one of
-// exactly 4096 doubles (its last piece full, which the header writes as 0), compressed on every
-// thread, come back bit for bit; a file of smooth data is smaller compressed; a flipped byte in a
-// compressed piece is an IoError.
+// exactly 4096 doubles (its last piece full), come back bit for bit; a file of smooth data is
+// smaller compressed; a flipped byte in a compressed piece is an IoError.
 TEST(VtuReader, CompressedPiecesRoundTripAndADamagedOneIsAnError) {
   for (const std::size_t n : {std::size_t{10000}, std::size_t{4096}}) {
     std::vector<double> pos(3 * n), p(n);
@@ -153,6 +152,39 @@ TEST(VtuReader, CompressedPiecesRoundTripAndADamagedOneIsAnError) {
     const std::size_t at = data + (bad.size() - data) / 2;
     bad[at] = static_cast<char>(bad[at] ^ 0x5a);
     EXPECT_THROW(parse_vtu(bad, "bad.vtu"), IoError) << n;
+  }
+}
+
+// A compressed header that lies: no pieces of zero size, no last piece larger than the others,
+// no compressed piece past the end of the file, no more bytes claimed than deflate can make of
+// what is there (a huge allocation otherwise), no point count beyond what the file can hold.
+TEST(VtuReader, RejectsALyingCompressedHeader) {
+  const std::vector<double> pos{0, 0, 1, 1};
+  const std::vector<double> p{1, 2};
+  const std::string good = format_vtu(2, 2, pos.data(), {VtuField::scalar("pressure", p.data())}, 0,
+                                      VtuCompression::zlib);
+  ASSERT_NO_THROW(parse_vtu(good, "good.vtu"));
+  // TimeValue's block comes first: [1][32768][8][compressed size].
+  const std::size_t data = good.find('_', good.find("<AppendedData")) + 1;
+  const auto with_word = [&](int k, std::uint64_t v, std::string bad = {}) {
+    if (bad.empty()) bad = good;
+    std::memcpy(bad.data() + data + 8 * static_cast<std::size_t>(k), &v, sizeof(v));
+    return bad;
+  };
+  EXPECT_THROW(parse_vtu(with_word(1, 0), "x.vtu"), IoError);        // pieces of 0 bytes
+  EXPECT_THROW(parse_vtu(with_word(2, 40000), "x.vtu"), IoError);    // last > piece size
+  EXPECT_THROW(parse_vtu(with_word(3, 1u << 30), "x.vtu"), IoError); // piece past the end
+  EXPECT_THROW(parse_vtu(with_word(0, 1u << 20), "x.vtu"), IoError); // 2^20 pieces
+  {
+    // 2^40 bytes claimed (2^37 tuples of TimeValue) from a few compressed ones.
+    std::string bad = with_word(2, 0, with_word(1, std::uint64_t{1} << 40));
+    bad.replace(bad.find("NumberOfTuples=\"1\""), 18, "NumberOfTuples=\"137438953472\"");
+    EXPECT_THROW(parse_vtu(bad, "x.vtu"), IoError);
+  }
+  {
+    std::string bad = good;
+    bad.replace(bad.find("NumberOfPoints=\"2\""), 18, "NumberOfPoints=\"999999999999\"");
+    EXPECT_THROW(parse_vtu(bad, "x.vtu"), IoError);
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
+#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
@@ -100,7 +101,16 @@ Vtu read_vtu(const fs::path& path) {
   if (!file || file.next_sibling()) throw std::runtime_error("not one <VTKFile>");
   vtu.vtkfile = attributes_of(file);
   const pugi::xml_node grid = file.child("UnstructuredGrid");
+  const auto only = [](const pugi::xml_node& node, std::vector<std::string> names) {
+    for (const pugi::xml_node c : node.children())
+      if (std::find(names.begin(), names.end(), c.name()) == names.end())
+        throw std::runtime_error(std::string("unexpected <") + c.name() + "> in <" + node.name() +
+                                 ">");
+  };
+  only(file, {"UnstructuredGrid"});
+  only(grid, {"FieldData", "Piece"});
   const pugi::xml_node piece = grid.child("Piece");
+  only(piece, {"PointData", "Points", "Cells"});
   if (!piece || piece.next_sibling("Piece")) throw std::runtime_error("not one <Piece>");
   vtu.points = std::stoull(piece.attribute("NumberOfPoints").value());
   vtu.cells = std::stoull(piece.attribute("NumberOfCells").value());
@@ -130,15 +140,48 @@ Vtu read_vtu(const fs::path& path) {
   // previous one ended, and the last one ends where the closing markup begins.
   std::sort(pending.begin(), pending.end(),
             [](const Pending& a, const Pending& b) { return a.offset < b.offset; });
+  const bool zlib = vtu.vtkfile.count("compressor") != 0;
+  if (zlib && vtu.vtkfile.at("compressor") != "vtkZLibDataCompressor")
+    throw std::runtime_error("unknown compressor");
   std::uint64_t expected = 0;
   for (const Pending& p : pending) {
     if (p.offset != expected) throw std::runtime_error("gap or overlap before " + p.name);
-    if (data + p.offset + 8 > text.size()) throw std::runtime_error("block header past end");
-    std::uint64_t size = 0;
-    std::memcpy(&size, text.data() + data + p.offset, 8);
-    if (data + p.offset + 8 + size > text.size()) throw std::runtime_error("block past end");
-    vtu.arrays.at(p.name).bytes = text.substr(data + p.offset + 8, size);
-    expected = p.offset + 8 + size;
+    const auto word = [&](std::uint64_t k) {
+      if (data + p.offset + 8 * (k + 1) > text.size())
+        throw std::runtime_error("block header past end");
+      std::uint64_t v = 0;
+      std::memcpy(&v, text.data() + data + p.offset + 8 * k, 8);
+      return v;
+    };
+    if (!zlib) {
+      const std::uint64_t size = word(0);
+      if (data + p.offset + 8 + size > text.size()) throw std::runtime_error("block past end");
+      vtu.arrays.at(p.name).bytes = text.substr(data + p.offset + 8, size);
+      expected = p.offset + 8 + size;
+      continue;
+    }
+    // VTK's compressed layout (vtkXMLWriter with vtkZLibDataCompressor): [pieces][piece size]
+    // [size of the last piece, 0 when it is full][compressed size of each piece], the pieces.
+    const std::uint64_t pieces = word(0), piece = word(1), last = word(2);
+    if (piece != 32768) throw std::runtime_error("piece size not VTK's 32768");
+    if (last >= piece) throw std::runtime_error("last piece size not below the piece size");
+    std::uint64_t at = p.offset + 8 * (3 + pieces);
+    std::string bytes;
+    for (std::uint64_t k = 0; k < pieces; ++k) {
+      const std::uint64_t c = word(3 + k);
+      if (data + at + c > text.size()) throw std::runtime_error("piece past end");
+      const std::uint64_t want = k + 1 == pieces && last != 0 ? last : piece;
+      std::string out(want, '\0');
+      uLongf got = want;
+      if (uncompress(reinterpret_cast<Bytef*>(out.data()), &got,
+                     reinterpret_cast<const Bytef*>(text.data() + data + at), c) != Z_OK ||
+          got != want)
+        throw std::runtime_error("piece " + std::to_string(k) + " of " + p.name + " corrupt");
+      bytes += out;
+      at += c;
+    }
+    vtu.arrays.at(p.name).bytes = bytes;
+    expected = at;
   }
   // Stricter than XML needs, on purpose: a block one byte short would otherwise swallow the
   // newline and go unnoticed.
@@ -257,7 +300,8 @@ std::vector<std::uint32_t> uints(std::size_t count) {
 
 /// Writes n particles in `dim` dimensions with a scalar and a vector field of every type and
 /// checks every value read back.
-void round_trip(int dim, std::size_t n, const fs::path& file) {
+void round_trip(int dim, std::size_t n, const fs::path& file,
+                VtuCompression compression = VtuCompression::none) {
   const auto comps = static_cast<std::size_t>(dim);
   const auto pos = doubles(n * comps, 10.0);
   const auto s_d = doubles(n, -3.0);
@@ -279,10 +323,11 @@ void round_trip(int dim, std::size_t n, const fs::path& file) {
       VtuField::vector("ucell", v_u.data(), dim),
   };
   const double time = 1.0 / 3.0;
-  write_vtu(file, n, dim, pos.data(), fields, time);
+  write_vtu(file, n, dim, pos.data(), fields, time, compression);
 
   const Vtu vtu = read_vtu(file);
   expect_header(vtu);
+  EXPECT_EQ(vtu.vtkfile.count("compressor"), compression == VtuCompression::zlib ? 1u : 0u);
   expect_cells(vtu, n);
   EXPECT_TRUE(same_bits(time_value(vtu), time));
 
@@ -336,6 +381,27 @@ TEST(VtuWriter, RoundTrip1DAndSingleParticle) {
   TempDir dir;
   round_trip(1, 4, dir.path() / "p1.vtu");
   round_trip(3, 1, dir.path() / "one.vtu");
+}
+
+// The zlib layout, decoded by the reader above from VTK's description: arrays of one piece, of a
+// partial last piece (5000 doubles) and of exactly 4096 doubles (the last piece full, written as
+// 0), every value bit for bit, the blocks tiling the appended data.
+TEST(VtuWriter, ZlibBlocksAreVtksCompressedPieces) {
+  TempDir dir;
+  round_trip(3, 7, dir.path() / "z3.vtu", VtuCompression::zlib);
+  round_trip(2, 5000, dir.path() / "z2.vtu", VtuCompression::zlib);
+  round_trip(1, 4096, dir.path() / "z1.vtu", VtuCompression::zlib);
+  const std::string text = read_all(dir.path() / "z1.vtu");
+  // pressure (4096 doubles = 32768 bytes) is the first point array: one full piece, last = 0.
+  const std::size_t data = text.find('_', text.find("<AppendedData")) + 1;
+  const std::size_t at = text.find("Name=\"pressure\"");
+  const std::size_t off = text.find("offset=\"", at) + 8;
+  const std::uint64_t offset = std::stoull(text.substr(off, text.find('"', off) - off));
+  std::uint64_t words[3];
+  std::memcpy(words, text.data() + data + offset, sizeof(words));
+  EXPECT_EQ(words[0], 1u);
+  EXPECT_EQ(words[1], 32768u);
+  EXPECT_EQ(words[2], 0u);
 }
 
 TEST(VtuWriter, EmptyParticleSetIsValid) {
@@ -457,6 +523,9 @@ std::vector<PvdSeries::Entry> read_pvd(const fs::path& path) {
   const pugi::xml_node file = doc.child("VTKFile");
   if (std::string(file.attribute("type").value()) != "Collection")
     throw std::runtime_error("not a Collection");
+  for (const pugi::xpath_node n : doc.select_nodes("//DataSet"))
+    if (std::string(n.node().parent().name()) != "Collection")
+      throw std::runtime_error("DataSet outside Collection");
   std::vector<PvdSeries::Entry> entries;
   for (const pugi::xml_node node : file.child("Collection").children()) {
     if (std::string(node.name()) != "DataSet") throw std::runtime_error("not a DataSet");

@@ -13,6 +13,7 @@ Skipped, with the reason printed, only where VTK's Python bindings (Debian pytho
 """
 import json
 import os
+import re
 import shutil
 import subprocess
 import xml.etree.ElementTree as ElementTree
@@ -110,7 +111,7 @@ def test_vtk_reads_serial_2d_raw_and_compressed(tank_runs):
 
 def test_vtk_reads_serial_3d(houle, tmp_path):
     out = run_houle(houle, "dam_break_3d.toml", tmp_path / "3d", "simulation.dx=0.04",
-                    "simulation.t_end=0.002", "output.interval=0.001")
+                    "simulation.t_end=0.002", "output.interval=0.001", 'output.compression="zlib"')
     judge_run(out, 0.04, water_height_3d(out), 2)
 
 
@@ -124,7 +125,8 @@ def water_height_3d(out):
 @pytest.mark.skipif(not MPIEXEC, reason="HOULE_MPIEXEC unset (houle built without MPI, or run "
                     "outside ctest): the .pvtu test needs houle on 2 processes")
 def test_vtk_reads_pvtu_of_two_processes(houle, tmp_path, tank_runs):
-    out = run_houle(houle, TANK[0], tmp_path / "mpi", *TANK[1:], processes=2)
+    out = run_houle(houle, TANK[0], tmp_path / "mpi", *TANK[1:], 'output.compression="zlib"',
+                    processes=2)
     series = judge_run(out, 0.02, 0.3, 1)
     pvd = ElementTree.parse(out / "particles.pvd").getroot()
     files = [d.get("file") for d in pvd.iter("DataSet")]
@@ -144,15 +146,24 @@ def test_vtk_reads_pvtu_of_two_processes(houle, tmp_path, tank_runs):
 @pytest.mark.parametrize("compression", ["zlib", "none"])
 def test_the_judge_fails_on_a_corrupted_header(tank_runs, tmp_path, compression):
     run = tank_runs[compression]
-    bad = tmp_path / "run"
-    shutil.copytree(run, bad)
-    victim = bad / "particles_000001.vtu"
-    data = victim.read_bytes()
     n = json.loads((run / "run.json").read_text())["particles"]["fluid"]
-    corrupted = data.replace(f'NumberOfPoints="{n}"'.encode(), f'NumberOfPoints="{n + 7}"'.encode(), 1)
-    assert corrupted != data
-    victim.write_bytes(corrupted)
-    with pytest.raises(VtuError):
-        read_vtk(victim)
-    with pytest.raises((VtuError, AssertionError)):
-        judge_run(bad, 0.02, 0.3, 1)
+    data = (run / "particles_000001.vtu").read_bytes()
+    # The XML header: more points than the data holds.
+    xml = data.replace(f'NumberOfPoints="{n}"'.encode(), f'NumberOfPoints="{n + 7}"'.encode(), 1)
+    # The binary header of the velocity block: its byte count (raw) or its first piece's
+    # compressed size (zlib, the fourth word) one short. (VTK does not check the byte count of
+    # a field-data block such as TimeValue, so a point array is the one to damage.)
+    start = data.index(b"_", data.index(b"<AppendedData")) + 1
+    offset = int(re.search(rb'Name="velocity"[^>]*offset="(\d+)"', data).group(1))
+    at = start + offset + (24 if compression == "zlib" else 0)
+    word = int.from_bytes(data[at:at + 8], "little") - 1
+    binary = data[:at] + word.to_bytes(8, "little") + data[at + 8:]
+    for name, bad in (("xml", xml), ("binary", binary)):
+        assert bad != data
+        folder = tmp_path / name
+        shutil.copytree(run, folder)
+        (folder / "particles_000001.vtu").write_bytes(bad)
+        with pytest.raises(VtuError):
+            read_vtk(folder / "particles_000001.vtu")
+        with pytest.raises(VtuError):
+            judge_run(folder, 0.02, 0.3, 1)

@@ -17,7 +17,12 @@ std::vector<PvdSeries::Entry> read_pvd(const std::filesystem::path& path) {
   pugi::xml_document doc;
   parse_xml(doc, text, path);
   const pugi::xml_node file = doc.child("VTKFile");
-  if (!file || attribute(file, "type") != "Collection") throw fail("not a .pvd collection");
+  if (!file || attribute(file, "type") != "Collection" || !file.child("Collection"))
+    throw fail("not a .pvd collection");
+  for (const pugi::xpath_node n : doc.select_nodes("//DataSet")) {
+    if (std::string_view(n.node().parent().name()) != "Collection")
+      throw fail("a DataSet outside <Collection>");
+  }
   std::vector<PvdSeries::Entry> entries;
   for (const pugi::xml_node set : file.child("Collection").children("DataSet")) {
     const std::string_view ts = attribute(set, "timestep");

@@ -45,6 +45,9 @@ template <class T> void decode(const char* src, std::size_t count, double* dst) 
   }
 }
 
+/// The largest ratio of deflate's output to its input (zlib's technical details: 1032:1).
+constexpr std::uint64_t kMaxDeflateRatio = 1032;
+
 class Reader {
 public:
   Reader(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(source) {}
@@ -134,14 +137,25 @@ public:
     const std::uint64_t total =
         blocks == 0 ? 0 : (blocks - 1) * block_size + (last != 0 ? last : block_size);
     expect_bytes(a, total);
-    if (blocks > 0) header_word(a, 3 + blocks - 1); // the whole header is inside the file
+    // Every compressed piece inside the file before anything is allocated, and no more bytes
+    // asked for than zlib can make of them (deflate's largest ratio is 1032:1): a corrupted
+    // header is an error, never a huge allocation.
     std::uint64_t at = a.offset + (3 + blocks) * w;
+    std::uint64_t compressed = 0;
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const std::uint64_t size = header_word(a, 3 + b);
+      if (size > data_.size() - std::min<std::uint64_t>(at + compressed, data_.size())) {
+        fail(fmt::format("array '{}' runs past the end of the file (truncated?)", a.name));
+      }
+      compressed += size;
+    }
+    if (total / kMaxDeflateRatio > compressed) {
+      fail(fmt::format("array '{}' claims {} bytes from {} compressed ones", a.name, total,
+                       compressed));
+    }
     scratch.assign(static_cast<std::size_t>(total), '\0');
     for (std::uint64_t b = 0; b < blocks; ++b) {
       const std::uint64_t size = header_word(a, 3 + b);
-      if (size > data_.size() - std::min<std::uint64_t>(at, data_.size())) {
-        fail(fmt::format("array '{}' runs past the end of the file (truncated?)", a.name));
-      }
       const std::uint64_t want = b + 1 == blocks && last != 0 ? last : block_size;
       uLongf got = static_cast<uLongf>(want);
       const int rc =
@@ -222,7 +236,9 @@ public:
     if (std::next(pieces.begin()) != pieces.end()) fail("more than one <Piece>");
     const pugi::xml_node piece = *pieces.begin();
     s.n = static_cast<std::size_t>(parse_count(piece, "NumberOfPoints"));
-    if (s.n > data_.size()) fail(fmt::format("NumberOfPoints={} exceeds the file size", s.n));
+    // Each particle takes at least one byte of every array, raw; compressed, 1/1032 of one.
+    if (s.n / (compressed_ ? kMaxDeflateRatio : 1) > data_.size())
+      fail(fmt::format("NumberOfPoints={} exceeds what the file can hold", s.n));
     std::vector<ArrayRef> point_data, points, cells;
     for (const pugi::xml_node a : piece.child("PointData").children("DataArray"))
       point_data.push_back(array_ref(a, s.n));

@@ -252,7 +252,7 @@ constexpr int kZlibLevel = Z_BEST_SPEED;
 /// it. The pieces of every block are compressed in parallel.
 std::string compress_blocks(const std::string& raw, std::vector<std::uint64_t>& starts) {
   struct Piece {
-    std::size_t block, from, size;
+    std::size_t from, size;
     std::string out;
   };
   std::vector<Piece> pieces;
@@ -263,25 +263,26 @@ std::string compress_blocks(const std::string& raw, std::vector<std::uint64_t>& 
     first[b] = pieces.size();
     for (std::uint64_t at = 0; at < sizes[b]; at += kZlibBlock) {
       pieces.push_back(
-          {b,
-           static_cast<std::size_t>(starts[b] + sizeof(Header) + at),
+          {static_cast<std::size_t>(starts[b] + sizeof(Header) + at),
            static_cast<std::size_t>(std::min<std::uint64_t>(kZlibBlock, sizes[b] - at)),
            {}});
     }
   }
   first[starts.size()] = pieces.size();
+  // The buffers allocated before the parallel loop, so that nothing in it can throw.
+  for (Piece& p : pieces)
+    p.out.resize(compressBound(static_cast<uLong>(p.size)));
   bool failed = false;
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(pieces.size());
 #pragma omp parallel for schedule(dynamic, 8) reduction(|| : failed)
   for (std::ptrdiff_t k = 0; k < count; ++k) {
     Piece& p = pieces[static_cast<std::size_t>(k)];
-    uLongf len = compressBound(static_cast<uLong>(p.size));
-    p.out.resize(len);
+    uLongf len = static_cast<uLongf>(p.out.size());
     const int rc = compress2(reinterpret_cast<Bytef*>(p.out.data()), &len,
                              reinterpret_cast<const Bytef*>(raw.data() + p.from),
                              static_cast<uLong>(p.size), kZlibLevel);
     failed = failed || rc != Z_OK;
-    p.out.resize(len);
+    p.out.resize(len); // shrinks: no allocation
   }
   if (failed) throw std::runtime_error("format_vtu: zlib failed to compress a block");
   std::string out;
