@@ -199,6 +199,9 @@ if(HOULE_BUILD_TESTS)
   # .pvtu of 2 processes, .pvd), and a corrupted header they must refuse. Reported as skipped
   # (with the reason) only where VTK's Python bindings are missing; `make deps` installs them.
   houle_pytest(vtk_reads_output interface)
+  # The readings of the dam-break impact driver (arrival, first-impact peaks, quasi-steady
+  # pressure, ratios) on synthetic runs whose answer is known.
+  houle_pytest(dam_break_impact theory)
   set_tests_properties(python.vtk_reads_output PROPERTIES
     SKIP_REGULAR_EXPRESSION "VTK's Python bindings .* are not installed")
   if(MPI_CXX_FOUND)
