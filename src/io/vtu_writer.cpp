@@ -155,17 +155,11 @@ std::string xml_escape_attribute(std::string_view text) {
 
 namespace {
 
-/// The offsets of the appended blocks in writing order: TimeValue, the fields, Points,
-/// connectivity, offsets, types.
-struct BlockOffsets {
-  std::uint64_t time = 0;
-  std::vector<std::uint64_t> fields;
-  std::uint64_t points = 0, connectivity = 0, offsets = 0, types = 0;
-};
-
-/// The XML before the appended data, up to and with its '_' mark.
+/// The XML before the appended data, up to and with its '_' mark. `at`: the offset of every
+/// appended block in writing order (TimeValue, the fields, Points, connectivity, offsets, types).
 std::string format_header(std::size_t n, const std::vector<VtuField>& fields, const char* cell_int,
-                          const BlockOffsets& at, bool zlib, std::size_t reserve) {
+                          const std::vector<std::uint64_t>& at, bool zlib, std::size_t reserve) {
+  const std::size_t cells = 1 + fields.size(); // the index of the Points block
   std::string out;
   out.reserve(2048 + 128 * fields.size() + reserve);
   auto it = std::back_inserter(out);
@@ -180,13 +174,13 @@ std::string format_header(std::size_t n, const std::vector<VtuField>& fields, co
                  "    </FieldData>\n"
                  "    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n"
                  "      <PointData>\n",
-                 zlib ? " compressor=\"vtkZLibDataCompressor\"" : "", at.time, n, n);
+                 zlib ? " compressor=\"vtkZLibDataCompressor\"" : "", at[0], n, n);
   for (std::size_t k = 0; k < fields.size(); ++k) {
     const VtuField& f = fields[k];
     fmt::format_to(it,
                    "        <DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" "
                    "format=\"appended\" offset=\"{}\"/>\n",
-                   type_name(f.data), xml_escape_attribute(f.name), f.components, at.fields[k]);
+                   type_name(f.data), xml_escape_attribute(f.name), f.components, at[1 + k]);
   }
   fmt::format_to(it,
                  "      </PointData>\n"
@@ -206,14 +200,14 @@ std::string format_header(std::size_t n, const std::vector<VtuField>& fields, co
                  "  </UnstructuredGrid>\n"
                  "  <AppendedData encoding=\"raw\">\n"
                  "   _",
-                 at.points, cell_int, at.connectivity, cell_int, at.offsets, at.types);
+                 at[cells], cell_int, at[cells + 1], cell_int, at[cells + 2], at[cells + 3]);
   return out;
 }
 
 constexpr const char* kFooter = "\n  </AppendedData>\n</VTKFile>\n";
 
 /// The raw appended data (each block its UInt64 byte count and its bytes) into the zero-filled
-/// `bytes` bytes at `dst`, in BlockOffsets' order.
+/// `bytes` bytes at `dst`, in writing order (format_header's `at`).
 void fill_raw(char* dst, std::size_t bytes, std::size_t n, int dim, const double* positions,
               const std::vector<VtuField>& fields, double time, bool small) {
   char* const end = dst + bytes;
@@ -320,17 +314,13 @@ std::string format_vtu(std::size_t n, int dim, const double* positions,
     offset += sizeof(Header) + bytes;
     return at;
   };
-  BlockOffsets at;
-  at.time = reserve_block(sizeof(double));
-  at.fields.reserve(fields.size());
-  for (const VtuField& f : fields) {
-    at.fields.push_back(
-        reserve_block(n * static_cast<std::size_t>(f.components) * element_size(f.data)));
-  }
-  at.points = reserve_block(n * 3 * sizeof(double));
-  at.connectivity = reserve_block(n * cell_int_size);
-  at.offsets = reserve_block(n * cell_int_size);
-  at.types = reserve_block(n * sizeof(std::uint8_t));
+  std::vector<std::uint64_t> at{reserve_block(sizeof(double))};
+  for (const VtuField& f : fields)
+    at.push_back(reserve_block(n * static_cast<std::size_t>(f.components) * element_size(f.data)));
+  at.push_back(reserve_block(n * 3 * sizeof(double)));
+  at.push_back(reserve_block(n * cell_int_size));
+  at.push_back(reserve_block(n * cell_int_size));
+  at.push_back(reserve_block(n * sizeof(std::uint8_t)));
   const std::uint64_t data_bytes = offset;
 
   if (compression == VtuCompression::none) {
@@ -344,18 +334,7 @@ std::string format_vtu(std::size_t n, int dim, const double* positions,
   }
   std::string raw(data_bytes, '\0');
   fill_raw(raw.data(), data_bytes, n, dim, positions, fields, time, small);
-  std::vector<std::uint64_t> starts{at.time};
-  starts.insert(starts.end(), at.fields.begin(), at.fields.end());
-  starts.insert(starts.end(), {at.points, at.connectivity, at.offsets, at.types});
-  const std::string data = compress_blocks(raw, starts);
-  at.time = starts[0];
-  std::copy(starts.begin() + 1, starts.begin() + 1 + static_cast<std::ptrdiff_t>(fields.size()),
-            at.fields.begin());
-  const std::size_t k = 1 + fields.size();
-  at.points = starts[k];
-  at.connectivity = starts[k + 1];
-  at.offsets = starts[k + 2];
-  at.types = starts[k + 3];
+  const std::string data = compress_blocks(raw, at); // `at` becomes the compressed offsets
   std::string out = format_header(n, fields, cell_int, at, true, data.size());
   out += data;
   out += kFooter;
