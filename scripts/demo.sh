@@ -5,10 +5,14 @@ set -euo pipefail
 houle=${1:-build/houle}
 case_file=cases/dam_break_2d.toml
 out=out/demo
-"$houle" check "$case_file"
+# The low-dissipation scheme (docs/scheme.md): with the case's own scheme (the paper's Rusanov
+# flux on mirror walls) the run ends "suspect" (docs/running.md, "Health verdict"): its impact
+# compresses the water by 15 % and particles cross the walls.
+scheme='scheme.preset="low-dissipation"'
+"$houle" check "$case_file" --set "$scheme"
 # A rerun replaces the earlier demo: only the files its manifest lists (docs/running.md), the
 # frames and plots drawn into it below included (houle render and plot_series list them there).
-"$houle" run "$case_file" --out "$out" --overwrite
+"$houle" run "$case_file" --set "$scheme" --out "$out" --overwrite
 echo
 # The colour range of the still-water pressure (rho g H = 2.9 kPa): the impact spikes on the wall,
 # up to ten times more, would otherwise leave the water one colour.
@@ -23,4 +27,4 @@ echo "  $out/plots/gauges.png free-surface elevation at x = 0.3 m and 1.0 m agai
 echo "  $out/probes.csv       pressure on the downstream wall (Pa): 4 mm sensors, raw and 1 ms filtered"
 echo "  $out/gauges.csv       free-surface elevation at x = 0.3 m and 1.0 m"
 echo "  $out/diagnostics.csv  energies, mass, density error, wall crossings"
-echo "  $out/run.json         run summary (particles, steps, timings)"
+echo "  $out/run.json         run summary (particles, steps, timings, health verdict)"

@@ -157,6 +157,49 @@ TEST(Cli, ThreadCountOutsideItsRangeIsRefused) {
       << many.output;
 }
 
+// The run of the issue "garbage is reported as done": a sound speed of 5.2 m/s for a front of
+// about 3.4 m/s, a step at CFL 1 and no density diffusion. It ends with every output, but its
+// health verdict (docs/running.md) is suspect: the water compressed by far more than 5 % and the
+// walls crossed more than once in 1000 particle-steps; a warning naming the figures, run.json's
+// "health", and with --strict exit code 6. The same case with the low-dissipation preset at
+// dx = 0.02 m, through the impact (t = 0.5 s), is healthy (exit code 0 with --strict).
+TEST(Cli, AGarbageRunEndsSuspectWithExitCodeSix) {
+  const fs::path dir = temp_dir("health");
+  const std::string dam = (fs::path(HOULE_SOURCE_DIR) / "cases/dam_break_2d.toml").string();
+  const std::string garbage = " --set simulation.cfl=1 --set simulation.force_factor=50"
+                              " --set simulation.c0=5.2 --set scheme.density_diffusion='\"none\"'"
+                              " --set simulation.t_end=0.6";
+  const Result bad = run("run " + dam + " --strict --out " + (dir / "bad").string() + garbage);
+  EXPECT_EQ(bad.code, 6) << bad.output;
+  EXPECT_NE(bad.output.find("health: SUSPECT"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("warning: the run is suspect"), std::string::npos) << bad.output;
+  const auto j = nlohmann::json::parse(read(dir / "bad" / "run.json"));
+  EXPECT_EQ(j["status"], "done");
+  EXPECT_EQ(j["health"]["verdict"], "suspect");
+  const auto& f = j["health"]["figures"];
+  EXPECT_FALSE(f["max_density_error"]["ok"].get<bool>());
+  EXPECT_GT(f["max_density_error"]["value"].get<double>(), 0.5); // 0.78 when written
+  EXPECT_FALSE(f["wall_crossings_per_particle_step"]["ok"].get<bool>());
+  EXPECT_TRUE(f["particles_lost"]["ok"].get<bool>());
+  for (const char* name :
+       {"max_density_error", "energy_created", "wall_crossings_per_particle_step", "particles_lost",
+        "smallest_step_ratio"})
+    EXPECT_NE(bad.output.find(name), std::string::npos) << name << " not explained";
+  // Without --strict: the same warning and verdict, exit code 0.
+  const Result warned = run("run " + dam + " --out " + (dir / "warned").string() + garbage);
+  EXPECT_EQ(warned.code, 0) << warned.output;
+  EXPECT_NE(warned.output.find("warning: the run is suspect"), std::string::npos) << warned.output;
+  EXPECT_EQ(nlohmann::json::parse(read(dir / "warned" / "run.json"))["health"]["verdict"],
+            "suspect");
+
+  const Result good = run("run " + dam + " --strict --out " + (dir / "good").string() +
+                          " --set 'scheme.preset=\"low-dissipation\"' --set simulation.dx=0.02"
+                          " --set simulation.t_end=0.5");
+  EXPECT_EQ(good.code, 0) << good.output;
+  EXPECT_NE(good.output.find("health: healthy"), std::string::npos) << good.output;
+  EXPECT_EQ(nlohmann::json::parse(read(dir / "good" / "run.json"))["health"]["verdict"], "healthy");
+}
+
 // A domain box that the falling column leaves at once: the run must stop with exit code 3, name
 // the particle and the quantity, and leave the first snapshot and the series readable.
 TEST(Cli, BlowUpExitsWithThreeAndKeepsEarlierOutputs) {

@@ -31,6 +31,7 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitBlowUp = 3;
 constexpr int kExitIo = 4;
 constexpr int kExitInterrupted = 5;
+constexpr int kExitSuspect = 6; ///< --strict: done, but the health verdict is "suspect"
 
 /// `arg` quoted for a POSIX shell when it needs to be.
 std::string shell_quote(const std::string& arg) {
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   int threads = 0;
   std::string restart_from;
-  bool resume = false, overwrite = false;
+  bool resume = false, overwrite = false, strict = false;
   std::vector<std::string> own;
 
   auto* run = app.add_subcommand("run", "Run a case and write its results");
@@ -102,6 +103,9 @@ int main(int argc, char** argv) {
                 "Replace the run the output folder holds: remove the files its manifest lists "
                 "first (never other files)")
       ->excludes(resume_opt);
+  run->add_flag("--strict", strict,
+                "Exit with code 6 when the run's health verdict is suspect (docs/running.md, "
+                "\"Health verdict\"); without, the verdict is a warning");
   run->add_option("--own", own,
                   "A file (or, ending in /, a folder) of the output folder that belongs to this "
                   "run although houle does not write it, e.g. a log (repeatable)")
@@ -182,7 +186,8 @@ int main(int argc, char** argv) {
                  world.size() > 1 ? fmt::format(" x {} processes", world.size()) : "");
     }
     const houle::RunSummary s = houle::run_case(config, opt);
-    if (!world.is_root()) return s.interrupted ? kExitInterrupted : 0; // the same code on all
+    if (!world.is_root()) // the same code on all
+      return s.interrupted ? kExitInterrupted : strict && s.suspect ? kExitSuspect : 0;
     if (s.interrupted) {
       fmt::print(stderr,
                  "\ninterrupted at t = {:.6g} s, step {}; outputs and checkpoint {} written\n"
@@ -212,6 +217,23 @@ int main(int argc, char** argv) {
         fmt::print("of the scheme's change, the particle shift moved {:.4g} inside and {:.4g} in "
                    "the surface band\n",
                    e.shift_inside, e.shift_band);
+    }
+    if (s.health_known) {
+      fmt::print("health: {} (docs/running.md, \"Health verdict\")\n",
+                 s.health.ok() ? "healthy" : "SUSPECT");
+      for (const houle::RunHealth::Figure& f : s.health.figures)
+        fmt::print("  {:<33} {:>10}  ({} {:.3g}) {}: {}\n", f.name,
+                   f.known ? fmt::format("{:.3g}", f.value) : std::string("-"),
+                   f.upper ? "at most" : "at least", f.limit, f.ok() ? "ok" : "PAST THE LIMIT",
+                   f.meaning);
+      if (s.suspect) {
+        std::fflush(stdout); // the warning after the figures it points to
+        fmt::print(stderr,
+                   "warning: the run is suspect: a figure of its health verdict is past its "
+                   "limit (above); read its results with care{}\n",
+                   strict ? fmt::format(" (--strict: exit code {})", kExitSuspect) : "");
+        if (strict) return kExitSuspect;
+      }
     }
     return 0;
   } catch (const houle::BlowUp& e) {

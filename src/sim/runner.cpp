@@ -32,6 +32,7 @@
 #include "probes/energy_budget.hpp"
 #include "probes/pressure_probe.hpp"
 #include "probes/probe_filter.hpp"
+#include "probes/run_health.hpp"
 #include "probes/surface_gauge.hpp"
 #include "probes/wall_force.hpp"
 #include "sim/case_fingerprint.hpp"
@@ -123,6 +124,8 @@ public:
     z_hi_ = hi[D - 1];
     if (c.output.forces) start_force_meter(); // every process: the wall forces are global sums
     start_energy_meter();
+    particles_start_ =
+        parallel::Communicator::world().sum(std::uint64_t{solver_.particles().size()});
     install_stage_observer();
     // parallel: the root process writes every file (docs/cluster.md); a restart it refuses
     // while restoring the series is refused by every process.
@@ -172,6 +175,7 @@ public:
                  "max_density_error", "max_speed", "wall_crossings", "energy_change", "wall_work",
                  "safeguard_work", "damping_removed", "scheme_change", "shift_inside",
                  "shift_band"});
+    if (restart_) follow_restored_health();
     if (c.output.forces) start_wall_forces();
   }
 
@@ -251,9 +255,13 @@ public:
       comm.sum(particles_per_process_);
     }
     if (root_) {
-      s.energy = energy_summary(s.fluid_particles);
+      s.energy = energy_summary();
+      s.health = health_verdict(s);
+      s.health_known = true;
       write_run_json(s);
     }
+    // parallel: the root's verdict, so that every process exits with the same code
+    s.suspect = comm.any(root_ && !s.health.ok());
     return s;
   }
 
@@ -306,11 +314,28 @@ private:
       const double work = (energy_meter_ ? energy_meter_->wall_work() : 0.0) + safeguard;
       const double damped = energy_meter_ ? energy_meter_->damping_removed() : 0.0;
       const std::array<double, 2>& shifted = solver_.shift_energy(); // global already
-      if (diag_csv_)
-        diag_csv_->append({t, static_cast<double>(solver_.step_count()), solver_.last_dt(),
-                           d.kinetic, d.potential, d.elastic, d.total(), d.mass,
-                           d.max_density_error, d.max_speed, crossings, change, work, safeguard,
-                           damped, change - work + damped, shifted[0], shifted[1]});
+      if (diag_csv_) {
+        const std::vector<double> row{t,
+                                      static_cast<double>(solver_.step_count()),
+                                      solver_.last_dt(),
+                                      d.kinetic,
+                                      d.potential,
+                                      d.elastic,
+                                      d.total(),
+                                      d.mass,
+                                      d.max_density_error,
+                                      d.max_speed,
+                                      crossings,
+                                      change,
+                                      work,
+                                      safeguard,
+                                      damped,
+                                      change - work + damped,
+                                      shifted[0],
+                                      shifted[1]};
+        diag_csv_->append(row);
+        follow_health(row);
+      }
       ++diag_.next;
     }
     if (force_.due(t)) {
@@ -429,28 +454,53 @@ private:
     });
   }
 
+  /// The index of a column of diagnostics.csv.
+  std::size_t diag_column(const char* name) const {
+    const std::vector<std::string>& cols = diag_csv_->columns();
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  }
+
+  /// A row of diagnostics.csv for the health monitor (probes/run_health.hpp), which holds the
+  /// energy check of the whole series (the rows restored from a checkpoint included).
+  void follow_health(const std::vector<double>& v) {
+    RunHealthMonitor::Row r;
+    r.time = v[diag_column("time")];
+    r.step = v[diag_column("step")];
+    r.max_density_error = v[diag_column("max_density_error")];
+    r.energy = {v[diag_column("time")],         v[diag_column("kinetic")],
+                v[diag_column("potential")],    v[diag_column("elastic")],
+                v[diag_column("wall_work")],    v[diag_column("damping_removed")],
+                v[diag_column("scheme_change")]};
+    health_.add(r, particles_start_);
+  }
+  void follow_restored_health() {
+    for (const auto& v : csv_rows(diag_csv_->text(), diag_csv_->columns().size()))
+      follow_health(v);
+  }
+
+  /// The health verdict of the run so far (probes/run_health.hpp); the root process's.
+  RunHealth health_verdict(const RunSummary& s) const {
+    RunHealthMonitor::Totals t;
+    t.wall_crossings = s.wall_crossings;
+    t.particle_steps = static_cast<std::uint64_t>(s.fluid_particles) * s.steps;
+    t.particles_start = particles_start_;
+    t.particles_end = s.fluid_particles;
+    return health_.verdict(t);
+  }
+
   /// The energy check of the whole diagnostics series (the rows restored from a checkpoint
-  /// included): probes/energy_budget.hpp's EnergyCheck on the columns of diagnostics.csv.
-  RunSummary::Energy energy_summary(std::size_t particles) const {
+  /// included): probes/energy_budget.hpp's EnergyCheck, held by the health monitor.
+  RunSummary::Energy energy_summary() const {
     RunSummary::Energy e;
     if (!diag_csv_) return e;
-    const std::string& text = diag_csv_->text();
-    const std::vector<std::string>& cols = diag_csv_->columns();
-    const auto column = [&](const char* name) {
-      return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
-    };
-    const std::size_t k_t = column("time"), k_kin = column("kinetic"), k_pot = column("potential"),
-                      k_el = column("elastic"), k_w = column("wall_work"),
-                      k_d = column("damping_removed"), k_r = column("scheme_change"),
-                      k_e = column("energy_change"), k_si = column("shift_inside"),
-                      k_sb = column("shift_band");
-    const std::vector<std::vector<double>> table = csv_rows(text, cols.size());
+    const std::size_t k_w = diag_column("wall_work"), k_d = diag_column("damping_removed"),
+                      k_r = diag_column("scheme_change"), k_e = diag_column("energy_change"),
+                      k_si = diag_column("shift_inside"), k_sb = diag_column("shift_band");
+    const std::vector<std::vector<double>> table =
+        csv_rows(diag_csv_->text(), diag_csv_->columns().size());
     if (table.empty()) return e;
-    std::vector<EnergyCheck::Row> rows;
-    for (const auto& v : table)
-      rows.push_back({v[k_t], v[k_kin], v[k_pot], v[k_el], v[k_w], v[k_d], v[k_r]});
     const std::vector<double>& last = table.back();
-    const EnergyCheck check = check_energy(rows, particles);
+    const EnergyCheck& check = health_.energy();
     e.available = true;
     e.energy_change = last[k_e];
     e.wall_work = last[k_w];
@@ -999,6 +1049,18 @@ private:
                      {"allowance", e.allowance},
                      {"creates_energy", e.creates_energy}};
     }
+    if (s.health_known) { // docs/running.md, "Health verdict"
+      nlohmann::ordered_json figures;
+      for (const RunHealth::Figure& f : s.health.figures) {
+        nlohmann::ordered_json o;
+        o["value"] = f.known ? nlohmann::ordered_json(f.value) : nlohmann::ordered_json();
+        o[f.upper ? "max" : "min"] = f.limit;
+        o["ok"] = f.ok();
+        o["meaning"] = f.meaning;
+        figures[f.name] = o;
+      }
+      j["health"] = {{"verdict", s.health.ok() ? "healthy" : "suspect"}, {"figures", figures}};
+    }
     j["status"] = s.interrupted ? "interrupted" : "done";
     j["checkpoint"] = last_checkpoint_.string();
     j["threads"] = s.threads;
@@ -1093,6 +1155,8 @@ private:
   std::vector<std::uint64_t> crossings_per_wall_;
   double max_penetration_ = 0.0;
   double last_snapshot_time_ = -1.0;
+  std::uint64_t particles_start_ = 0; ///< fluid particles at the start (or the restart), global
+  RunHealthMonitor health_;           ///< follows diagnostics.csv (the root's)
 };
 
 } // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/case_config.hpp"
+#include "probes/run_health.hpp"
 
 namespace houle {
 
@@ -69,6 +70,10 @@ struct RunSummary {
     double shift_inside = 0.0, shift_band = 0.0;
     bool creates_energy = false; ///< scheme_change_max above the allowance
   } energy;
+  /// The health verdict (probes/run_health.hpp, docs/running.md); set on the first process only.
+  RunHealth health;
+  bool health_known = false;
+  bool suspect = false; ///< the verdict is "suspect" (on every process)
 };
 
 /// Runs the case, from t = 0 or from a checkpoint. Throws BlowUp (sim/solver.hpp) on a numerical
