@@ -25,12 +25,14 @@ and the figures in the results folder.
 
 Options: --houle PATH, --angles 45 60, --resolutions 30 45 60 (L / dx), --c0-factor F (c0 = F V0),
 --threads N, --gravity (keep gravity), --reuse (do not rerun a run whose run.json exists),
---analyze-only, --out DIR (results), --runs DIR (raw run output, not committed).
+--analyze-only, --out DIR (results), --runs DIR (raw run output, not committed), --set KEY=VALUE
+(a case override for every run, e.g. the scheme: --set 'scheme.preset="low-dissipation"').
 """
 
 import argparse
 import json
 import math
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -170,11 +172,11 @@ def write_case(lay, path, gravity):
     path.write_text("\n".join(lines) + "\n")
 
 
-def run(houle, case, out, threads):
+def run(houle, case, out, threads, settings=()):
     clear_legacy_run(out, "log.txt")
     out.mkdir(parents=True, exist_ok=True)
     cmd = [str(houle), "run", str(case), "--out", str(out), "--threads", str(threads),
-           *rerun_args("log.txt")]
+           *[a for s in settings for a in ("--set", s)], *rerun_args("log.txt")]
     start = time.time()
     run_logged(cmd, out / "log.txt", env={"OMP_NUM_THREADS": str(threads), "PATH": "/usr/bin:/bin"})
     return time.time() - start
@@ -450,6 +452,9 @@ def main():
     ap.add_argument("--gravity", action="store_true")
     ap.add_argument("--reuse", action="store_true")
     ap.add_argument("--analyze-only", action="store_true")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a case override passed to every run (houle run --set), e.g. "
+                         "'scheme.preset=\"low-dissipation\"'")
     args = ap.parse_args()
     globals()["L"] = args.jet_length
     globals()["GAP"] = args.gap
@@ -487,7 +492,7 @@ def main():
             write_case(lay, case, args.gravity)
             if not (args.reuse and (rdir / "run.json").exists()):
                 print(f"running {name} ...", flush=True)
-                wall = run(args.houle, case, rdir, args.threads)
+                wall = run(args.houle, case, rdir, args.threads, args.set)
                 print(f"  {name}: {wall:.0f} s", flush=True)
         if not (rdir / "run.json").exists():
             # A run of the plan without its result fails the driver (after the others are
@@ -509,8 +514,14 @@ def main():
         plot_peaks(results, out / "peak_pressure_vs_alpha.png")
         plot_collapse(results, out / "peak_vs_s_over_dx.png")
         plot_collapse(results, out / "peak_vs_s_over_L.png", by="L")
+    # The command as anyone reruns it: without the paths of this machine (--houle's included).
+    argv, skip = [], False
+    for a in sys.argv[1:]:
+        if not skip and a != "--houle" and not a.startswith("/"):
+            argv.append(a)
+        skip = a == "--houle"
     cmd = "PYTHONPATH=python /usr/bin/python3 -m houle_tools.validation.triangular_jet " + " ".join(
-        a for a in sys.argv[1:] if not a.startswith("/"))
+        shlex.quote(a) for a in argv)
     text = ["# Triangular jet: peak wall pressure against alpha\n",
             f"Made by `{cmd.strip()}` (docs/validation/triangular-jet.md). V0 = {V0} m/s, "
             f"L = {L} m, rho0 = {RHO0} kg/m^3, no gravity{' (gravity on)' if args.gravity else ''}; "
