@@ -222,6 +222,56 @@ TEST(Cli, BlowUpExitsWithThreeAndKeepsEarlierOutputs) {
     EXPECT_NE(e.path().extension(), ".tmp") << "a temporary file was left behind";
 }
 
+// The same blow-up (docs/running.md, "Blow-ups"): the failing state and the state at the start
+// of the failed step, each with the field blow_up = 1 on exactly the particle the message names
+// (outside the domain in the first, inside in the second); a checkpoint of the last good step,
+// from which --resume meets the same blow-up at the same step; run.json with status "failed"
+// and the reason.
+TEST(Cli, ABlowUpLeavesTheFailingAndTheLastGoodStateAndACheckpoint) {
+  const fs::path out = temp_dir("blowup_files");
+  const std::string args =
+      "run " + (fs::path(HOULE_SOURCE_DIR) / "cases/dam_break_2d.toml").string() + " --out " +
+      out.string() + " --set simulation.dx=0.02 --set simulation.t_end=1" +
+      " --set domain.min=[-0.1,-0.1] --set domain.max=[0.7,0.4]";
+  const Result r = run(args);
+  ASSERT_EQ(r.code, 3) << r.output;
+  // "... step S: particle ID: particle left the domain ..."
+  const std::size_t at = r.output.find(": particle ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double id = std::stod(r.output.substr(at + 11));
+  const std::string step =
+      r.output.substr(r.output.rfind(" step ", at), at - r.output.rfind(" step ", at));
+  for (const char* name : {"blow-up-failing.vtu", "blow-up-last-good.vtu"}) {
+    const houle::VtuSnapshot v = houle::read_vtu(out / name);
+    const houle::VtuArray* marks = v.find("blow_up");
+    const houle::VtuArray* ids = v.find("id");
+    ASSERT_TRUE(marks && ids) << name;
+    std::size_t marked = 0;
+    for (std::size_t i = 0; i < v.n; ++i)
+      if (marks->values[i] == 1.0) {
+        ++marked;
+        EXPECT_EQ(ids->values[i], id) << name;
+        const double x = v.points[3 * i];
+        if (std::string(name) == "blow-up-failing.vtu")
+          EXPECT_GT(x, 0.7) << "the failing state has the particle out of the domain";
+        else
+          EXPECT_LT(x, 0.7) << "the last good state has it inside";
+      }
+    EXPECT_EQ(marked, 1u) << name;
+  }
+  const auto j = nlohmann::json::parse(read(out / "run.json"));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_NE(j["failure"].get<std::string>().find("left the domain"), std::string::npos);
+  const fs::path checkpoint = j["failure_files"]["last_good_checkpoint"].get<std::string>();
+  EXPECT_TRUE(fs::exists(checkpoint)) << checkpoint;
+  const Result again = run(args + " --resume");
+  EXPECT_EQ(again.code, 3) << again.output;
+  EXPECT_NE(again.output.find(step + ": particle " + r.output.substr(at + 11, 3)),
+            std::string::npos)
+      << "the same blow-up at the same step:" << step << "\n"
+      << again.output;
+}
+
 TEST(Cli, VersionAndHelp) {
   const Result v = run("--version");
   EXPECT_EQ(v.code, 0);

@@ -6,6 +6,8 @@
 #include <omp.h>
 
 #include "app/progress.hpp"
+#include "integrate/time_step.hpp"
+#include "parallel/communicator.hpp"
 #include "sim/case_setup.hpp"
 #include "sim/runner.hpp"
 
@@ -13,7 +15,64 @@ namespace houle::app {
 
 namespace {
 
+/// The run time from the pair interactions of one right-hand side.
+void estimate_time(const CaseConfig& c, int dim, double pairs_per_step, CaseEstimate& e) {
+  // A rough cost model, pair interactions per second and thread for a whole stage: 69 M measured
+  // per CPU second on the 2D dam break of bench/dambreak_2d_large.toml, about 41 M in the 3D
+  // pair loop benchmark (docs/performance.md); a little below, for ghosts and the update.
+  const double stages = c.simulation.integrator == "rk3" ? 3.0 : 2.0;
+  const double rate = dim == 2 ? 6e7 : 3.5e7;
+  e.threads = omp_get_max_threads();
+  e.estimated_seconds = e.steps * stages * pairs_per_step / (rate * e.threads);
+}
+
+/// A case too large to build for a check (CaseEstimate::kBuildLimit): the figures of its
+/// lattice. The neighbours within 3 eps of a lattice point inside the water (as pair interactions
+/// per particle count them: each pair from both sides); the
+/// time step of water at its blocks' largest speed under gravity alone.
+template <int D> void estimate_from_lattice(const CaseConfig& c, CaseEstimate& e) {
+  const SimulationSpec& s = c.simulation;
+  e.built = false;
+  e.dimension = D;
+  e.fluid_particles = static_cast<std::size_t>(e.memory.fluid_particles);
+  e.wall_model = c.scheme.wall_model;
+  for (const auto& w : c.walls)
+    e.boundaries.push_back({w.name, "plane", 0, 0, 0.0});
+  for (const auto& solid : c.solids)
+    e.boundaries.push_back({solid.name, solid.type, 0, 0, 0.0});
+  e.dx = s.dx;
+  e.eps = s.eps_over_dx * s.dx;
+  e.c0 = sound_speed(c);
+  e.water_depth = water_depth(c);
+  const double r = 3.0 * s.eps_over_dx; // the support in dx
+  const double pi = std::acos(-1.0);
+  e.neighbours_per_particle = D == 2 ? pi * r * r : 4.0 / 3.0 * pi * r * r * r;
+  double max_u = 0.0;
+  for (const auto& f : c.fluids) {
+    double u2 = 0.0;
+    for (double v : f.velocity)
+      u2 += v * v;
+    max_u = std::max(max_u, std::sqrt(u2));
+  }
+  const TimeStepLimits limits{s.cfl, s.force_factor};
+  e.initial_dt = adaptive_time_step(limits, e.eps, e.c0, max_u, gravity_magnitude(c));
+  if (s.dt_max) e.initial_dt = std::min(e.initial_dt, *s.dt_max);
+  e.t_end = s.t_end;
+  e.steps = std::ceil(e.t_end / e.initial_dt);
+  estimate_time(c, D, e.neighbours_per_particle * static_cast<double>(e.fluid_particles), e);
+}
+
 template <int D> CaseEstimate estimate(const CaseConfig& c) {
+  CaseEstimate e;
+  e.source = c.source;
+  e.memory = estimate_memory(c, parallel::Communicator::world().size());
+  e.memory_available = memory_available();
+  e.compression = c.output.compression == "zlib";
+  e.warnings = case_warnings(c);
+  if (e.memory.fluid_particles > CaseEstimate::kBuildLimit) {
+    estimate_from_lattice<D>(c, e);
+    return e;
+  }
   auto solver = make_solver<D>(c);
   const auto& o = solver.options();
   solver.compute_rates(0.0);
@@ -22,8 +81,6 @@ template <int D> CaseEstimate estimate(const CaseConfig& c) {
     max_a = std::max(max_a, norm(solver.acceleration()[i]));
     max_u = std::max(max_u, norm(solver.particles().vel[i]));
   }
-  CaseEstimate e;
-  e.source = c.source;
   e.dimension = D;
   e.fluid_particles = solver.particles().size();
   e.ghost_particles = solver.max_ghosts();
@@ -51,14 +108,7 @@ template <int D> CaseEstimate estimate(const CaseConfig& c) {
   const double pairs_per_step = static_cast<double>(solver.pair_interactions());
   e.neighbours_per_particle =
       pairs_per_step / static_cast<double>(std::max<std::size_t>(1, e.fluid_particles));
-  // A rough cost model, pair interactions per second and thread for a whole stage: 69 M measured
-  // per CPU second on the 2D dam break of bench/dambreak_2d_large.toml, about 41 M in the 3D
-  // pair loop benchmark (docs/performance.md); a little below, for ghosts and the update.
-  const double stages = c.simulation.integrator == "rk3" ? 3.0 : 2.0;
-  const double rate = D == 2 ? 6e7 : 3.5e7;
-  e.threads = omp_get_max_threads();
-  e.estimated_seconds = e.steps * stages * pairs_per_step / (rate * e.threads);
-  e.warnings = case_warnings(c);
+  estimate_time(c, D, pairs_per_step, e);
   return e;
 }
 
@@ -72,8 +122,13 @@ std::string check_text(const CaseEstimate& e) {
   std::string s = fmt::format("case {}: {}D, valid\n", e.source, e.dimension);
   s += fmt::format("  fluid particles   {}\n", e.fluid_particles);
   const bool particles = e.wall_model == "particles";
-  s += fmt::format("  {:<18}{} (at t = 0)\n", particles ? "wall particles" : "ghost particles",
-                   e.ghost_particles);
+  if (e.built)
+    s += fmt::format("  {:<18}{} (at t = 0)\n", particles ? "wall particles" : "ghost particles",
+                     e.ghost_particles);
+  else
+    s += fmt::format("  not built for the check (more than {} fluid particles): the figures "
+                     "below are the lattice's\n",
+                     CaseEstimate::kBuildLimit);
   for (const BoundaryInfo& b : e.boundaries) {
     std::string what = b.shape;
     if (b.shape != "plane")
@@ -81,7 +136,7 @@ std::string check_text(const CaseEstimate& e) {
           fmt::format(", {} {}, {} {:.6g} m{}", b.faces, e.dimension == 2 ? "edges" : "triangles",
                       e.dimension == 2 ? "area" : "volume", b.measure, e.dimension);
     s += fmt::format("    {:<16} {}", b.name, what);
-    s += particles ? fmt::format(": {} wall particles laid\n", b.wall_particles) : "\n";
+    s += particles && e.built ? fmt::format(": {} wall particles laid\n", b.wall_particles) : "\n";
   }
   s += fmt::format("  dx = {} m, eps = {:.6g} m, support 3 eps = {:.6g} m\n", e.dx, e.eps,
                    3 * e.eps);
@@ -92,6 +147,19 @@ std::string check_text(const CaseEstimate& e) {
   s += fmt::format("  estimated run time {} on {} thread{}\n",
                    ProgressReporter::format_seconds(e.estimated_seconds), e.threads,
                    e.threads == 1 ? "" : "s");
+  const MemoryEstimate& m = e.memory;
+  s += fmt::format("  memory about {}{}{}\n", format_bytes(m.run_bytes),
+                   m.processes > 1 ? fmt::format(" per process ({} processes)", m.processes) : "",
+                   e.memory_available ? fmt::format(" of the {} this machine has free",
+                                                    format_bytes(*e.memory_available))
+                                      : "");
+  if (e.memory_available && m.run_bytes > *e.memory_available)
+    s += "  NOT ENOUGH MEMORY: houle run refuses this case here (a larger dx, more processes "
+         "under mpirun, or a machine with more memory)\n";
+  s += fmt::format("  outputs up to {} on disk: {} snapshots of {}{}, {} checkpoint{} of {}\n",
+                   format_bytes(m.disk_bytes()), m.snapshots, format_bytes(m.snapshot_bytes),
+                   e.compression ? " before compression" : "", m.checkpoints_kept,
+                   m.checkpoints_kept == 1 ? "" : "s", format_bytes(m.checkpoint_bytes));
   return s;
 }
 
@@ -122,7 +190,18 @@ nlohmann::json check_json(const CaseEstimate& e) {
           {"estimated_seconds", e.estimated_seconds},
           {"wall_model", e.wall_model},
           {"boundaries", boundaries},
-          {"warnings", e.warnings}};
+          {"warnings", e.warnings},
+          {"built", e.built},
+          {"memory",
+           {{"run_bytes", e.memory.run_bytes},
+            {"processes", e.memory.processes},
+            {"available_bytes",
+             e.memory_available ? nlohmann::json(*e.memory_available) : nlohmann::json()},
+            {"snapshot_bytes", e.memory.snapshot_bytes},
+            {"snapshots", e.memory.snapshots},
+            {"checkpoint_bytes", e.memory.checkpoint_bytes},
+            {"checkpoints_kept", e.memory.checkpoints_kept},
+            {"disk_bytes", e.memory.disk_bytes()}}}};
 }
 
 } // namespace houle::app

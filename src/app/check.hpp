@@ -3,10 +3,12 @@
 // initial time step and a rough run-time estimate, as text or as one JSON object for the tools
 // (docs/running.md, "houle check --json").
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "io/case_file.hpp"
+#include "sim/memory_estimate.hpp"
 
 namespace houle::app {
 
@@ -38,6 +40,15 @@ struct CaseEstimate {
   int threads = 1;         ///< OpenMP threads of the estimate
   double estimated_seconds = 0.0;
   std::vector<std::string> warnings; ///< case_warnings()
+  MemoryEstimate memory;             ///< sim/memory_estimate.hpp
+  std::optional<double> memory_available;
+  /// false: the case was too large to build for a check (kBuildLimit): the ghosts, neighbours
+  /// and time step are those of the lattice, not measured on the built case.
+  bool built = true;
+  bool compression = false; ///< output.compression = "zlib": the snapshots are smaller
+  /// Above this many fluid particles `houle check` does not build the case (it would take the
+  /// set-up's time and memory): it counts the lattice and estimates from it.
+  static constexpr std::uint64_t kBuildLimit = 4'000'000;
 };
 
 /// Builds the case's solver at t = 0 and estimates its cost.

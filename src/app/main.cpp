@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <new>
 #include <omp.h>
 #include <unistd.h>
 
@@ -32,6 +33,7 @@ constexpr int kExitBlowUp = 3;
 constexpr int kExitIo = 4;
 constexpr int kExitInterrupted = 5;
 constexpr int kExitSuspect = 6; ///< --strict: done, but the health verdict is "suspect"
+constexpr int kExitMemory = 7;  ///< the run needs more memory than this machine has free
 
 /// `arg` quoted for a POSIX shell when it needs to be.
 std::string shell_quote(const std::string& arg) {
@@ -167,6 +169,21 @@ int main(int argc, char** argv) {
         fmt::print("{}", houle::app::check_text(estimate));
       return 0;
     }
+    // The memory the run needs, before anything is allocated or written (docs/running.md,
+    // "Memory and disk"); on several processes each checks its own share.
+    const houle::MemoryEstimate need = houle::estimate_memory(config, world.size());
+    if (const auto free = houle::memory_available(); free && need.run_bytes > *free) {
+      if (world.is_root())
+        fmt::print(stderr,
+                   "error: {}: the run needs about {} of memory{} ({} fluid particles at dx = {} "
+                   "m) and this machine has {} free: nothing was run or written. A larger "
+                   "simulation.dx (memory falls as dx^{}), more processes under mpirun, or a "
+                   "machine with more memory (houle check shows the figure)\n",
+                   case_path, houle::format_bytes(need.run_bytes),
+                   world.size() > 1 ? " per process" : "", need.fluid_particles,
+                   config.simulation.dx, houle::format_bytes(*free), config.simulation.dimension);
+      return kExitMemory;
+    }
     houle::RunOptions opt;
     opt.out_dir = out_dir.empty() ? config.output.dir : out_dir;
     opt.case_path = case_path;
@@ -237,10 +254,31 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const houle::BlowUp& e) {
+    const std::filesystem::path out = out_dir.empty() ? config.output.dir : out_dir;
     fmt::print(stderr, "\nerror: {}\nthe outputs written before the blow-up are intact in {}/\n",
-               e.what(), out_dir.empty() ? config.output.dir : out_dir);
+               e.what(), out.string());
+    if (world.size() == 1 && std::filesystem::exists(out / "blow-up-failing.vtu")) {
+      const auto last = houle::list_checkpoints(houle::checkpoint_dir(out));
+      fmt::print(stderr,
+                 "the failing state and the last good one (its step's start): {}, {} (the field "
+                 "blow_up is 1 on the particles that failed); the last good step's checkpoint: "
+                 "{}; run.json: status \"failed\" (docs/running.md, \"Blow-ups\")\n",
+                 (out / "blow-up-failing.vtu").string(), (out / "blow-up-last-good.vtu").string(),
+                 last.empty() ? std::string("none") : last.front().string());
+    }
     world.abort(kExitBlowUp); // parallel: the other processes wait in a collective
     return kExitBlowUp;
+  } catch (const std::bad_alloc&) {
+    // parallel: a process without memory ends the run of all of them
+    const auto free = houle::memory_available();
+    fmt::print(stderr,
+               "\nerror: out of memory: {} needs about {} (houle check estimates it) and this "
+               "machine had {} free; whatever was written before is intact\n",
+               case_path,
+               houle::format_bytes(houle::estimate_memory(config, world.size()).run_bytes),
+               free ? houle::format_bytes(*free) : std::string("an unknown amount"));
+    world.abort(kExitMemory);
+    return kExitMemory;
   } catch (const houle::CheckpointError& e) {
     // parallel: every process refuses the same checkpoint (src/parallel/global_checkpoint.hpp)
     if (world.is_root()) fmt::print(stderr, "error: {}\n", e.what());

@@ -47,7 +47,12 @@ namespace {
 struct Schedule {
   double interval;
   std::uint64_t next = 0; ///< index of the next instant due
-  double next_time() const { return static_cast<double>(next) * interval; }
+  /// The instant k x interval, as the decimal it stands for: the product rounded to 15
+  /// significant digits (k x 0.001 is 0.23900000000000002 at k = 239; the series print 0.239).
+  double next_time() const {
+    const double t = static_cast<double>(next) * interval;
+    return std::strtod(fmt::format("{:.15g}", t).c_str(), nullptr);
+  }
   bool due(double t) const { return t >= next_time() - 1e-9 * interval; }
 };
 
@@ -219,6 +224,17 @@ public:
         sample_series(solver_.time(), v);
         if (!(last_snapshot_time_ >= solver_.time())) write_snapshot();
       }
+    } catch (const BlowUp& b) {
+      try {
+        flush_series();
+        record_blow_up(b.what(), cpu_start);
+      } catch (const BlowUp&) {
+        throw; // the same blow-up, met again while recording it: report it as it is
+      } catch (...) {
+        // The blow-up is the error to report; a failure to record it most likely has the
+        // same cause.
+      }
+      throw;
     } catch (...) {
       try {
         flush_series();
@@ -229,8 +245,19 @@ public:
     }
     // Interrupted or done, the run ends with a checkpoint: to resume, or to extend t_end.
     write_checkpoint();
+    RunSummary s = summarize(interrupted, cpu_start);
+    // parallel: the root's verdict, so that every process exits with the same code
+    s.suspect = parallel::Communicator::world().any(root_ && !s.health.ok());
+    return s;
+  }
+
+private:
+  /// The summary of the run (and its run.json, written by the root): at its end, when it was
+  /// interrupted, or after a blow-up (`failure` the reason).
+  RunSummary summarize(bool interrupted, double cpu_start, const std::string& failure = {}) {
     RunSummary s;
     s.interrupted = interrupted;
+    s.failure = failure;
     s.checkpoint = last_checkpoint_;
     // parallel: counts summed over the processes (max_ghosts: the sum of their maxima)
     const auto& comm = parallel::Communicator::world();
@@ -260,12 +287,34 @@ public:
       s.health_known = true;
       write_run_json(s);
     }
-    // parallel: the root's verdict, so that every process exits with the same code
-    s.suspect = comm.any(root_ && !s.health.ok());
     return s;
   }
 
-private:
+  /// After a blow-up of one process (docs/running.md, "Blow-ups"): the failing state with the
+  /// particles that failed marked, the state at the start of the failed step (the last good
+  /// one) with the same marks, a checkpoint of it, and run.json with status "failed" and the
+  /// reason. On several processes the others wait in a collective, so nothing is written.
+  void record_blow_up(const std::string& reason, double cpu_start) {
+    if (parallel::Communicator::world().size() > 1) return;
+    const std::vector<double> marks = solver_.blow_up_marks();
+    write_state("blow-up-failing.vtu", marks);
+    solver_.return_to_step_start();
+    write_state("blow-up-last-good.vtu", marks);
+    write_checkpoint();
+    summarize(false, cpu_start, reason);
+  }
+
+  /// One VTU of the particles now, outside the series (not in particles.pvd), with every field
+  /// of the snapshots and `blow_up`.
+  void write_state(const std::string& name, const std::vector<double>& marks) {
+    const ParticleSet<D>& p = solver_.particles();
+    std::vector<VtuField> fields = snapshot_fields();
+    fields.push_back(VtuField::scalar("blow_up", marks.data()));
+    own_file(name);
+    write_vtu(opt_.out_dir / name, p.size(), D, p.pos.empty() ? nullptr : p.pos.data()->c.data(),
+              fields, solver_.time(), compression());
+  }
+
   void progress() {
     if (!opt_.on_progress) return;
     RunProgress p;
@@ -547,11 +596,9 @@ private:
     if (forces_csv_) forces_csv_->append(row);
   }
 
-  void write_snapshot() {
-    // parallel: every process writes the piece of its own particles, the root the .pvtu that
-    // names the pieces (docs/cluster.md); one process writes one .vtu.
+  /// The fields of a snapshot (output.fields) of the particles now.
+  std::vector<VtuField> snapshot_fields() {
     const ParticleSet<D>& p = solver_.particles();
-    last_snapshot_time_ = solver_.time();
     const std::size_t n = p.size();
     pressure_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -567,6 +614,19 @@ private:
     if (wants(o, "pressure")) fields.push_back(VtuField::scalar("pressure", pressure_.data()));
     if (wants(o, "mass")) fields.push_back(VtuField::scalar("mass", p.mass.data()));
     if (wants(o, "id")) fields.push_back(VtuField::scalar("id", p.id.data()));
+    return fields;
+  }
+
+  void write_snapshot() {
+    // parallel: every process writes the piece of its own particles, the root the .pvtu that
+    // names the pieces (docs/cluster.md); one process writes one .vtu.
+    const ParticleSet<D>& p = solver_.particles();
+    last_snapshot_time_ = solver_.time();
+    const std::size_t n = p.size();
+    const std::vector<VtuField> fields = snapshot_fields();
+    const auto flat = [](const std::vector<Vec<D>>& v) {
+      return v.empty() ? nullptr : v.data()->c.data();
+    };
     std::string name = snapshot_name(field_.next);
     const auto& comm = parallel::Communicator::world();
     if (comm.size() == 1) {
@@ -1061,7 +1121,13 @@ private:
       }
       j["health"] = {{"verdict", s.health.ok() ? "healthy" : "suspect"}, {"figures", figures}};
     }
-    j["status"] = s.interrupted ? "interrupted" : "done";
+    j["status"] = !s.failure.empty() ? "failed" : s.interrupted ? "interrupted" : "done";
+    if (!s.failure.empty()) { // docs/running.md, "Blow-ups"
+      j["failure"] = s.failure;
+      j["failure_files"] = {{"failing_state", "blow-up-failing.vtu"},
+                            {"last_good_state", "blow-up-last-good.vtu"},
+                            {"last_good_checkpoint", last_checkpoint_.string()}};
+    }
     j["checkpoint"] = last_checkpoint_.string();
     j["threads"] = s.threads;
     j["processes"] = parallel::Communicator::world().size();

@@ -56,6 +56,7 @@ struct RunSummary {
   int threads = 1;
   std::filesystem::path out_dir;
   bool interrupted = false;         ///< stopped by stop_requested before t_end
+  std::string failure;              ///< the blow-up's message (run.json's "failed" status)
   std::filesystem::path checkpoint; ///< the last checkpoint written
   /// The energy budget at the end (probes/energy_budget.hpp; J, or J/m in 2D): the last row of
   /// diagnostics.csv and the check "the scheme never creates energy" over all its rows. Set on

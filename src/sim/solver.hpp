@@ -166,17 +166,27 @@ public:
         h.crossing_stats.per_wall.size() != walls_.size())
       throw std::invalid_argument("Solver::restore: particle or wall count differs");
     p_ = std::move(particles);
-    t_ = h.time;
-    dt_ = h.dt;
-    step_ = h.steps;
-    pairs_ = h.pair_interactions;
-    rhs_evals_ = h.rhs_evaluations;
-    crossings_ = h.wall_crossings;
-    max_ghosts_ = h.max_ghosts;
-    crossing_stats_ = h.crossing_stats;
-    if (h.safeguard_impulse.size() == walls_.size()) safeguard_impulse_ = h.safeguard_impulse;
-    safeguard_work_ = h.safeguard_work;
-    shift_energy_ = h.shift_energy;
+    restore_history(h);
+  }
+
+  /// After a BlowUp of step(): 1 for every particle that failed the check of the state (a value
+  /// that is not finite, a density that is not positive, a position out of the domain), 0 for
+  /// the others; in the order of particles().
+  std::vector<double> blow_up_marks() const {
+    std::vector<double> m(p_.size(), 0.0);
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      m[i] = bad_particle(i) ? 1.0 : 0.0;
+    return m;
+  }
+
+  /// After a BlowUp of step(): the state back at the start of the failed step, U^n, its time,
+  /// step and counters (the particles in the same order: the blow-up marks still apply), so that
+  /// it can be written and checkpointed as the last good state.
+  void return_to_step_start() {
+    p_.pos = pos0_;
+    p_.vel = vel0_;
+    p_.rho = rho0_;
+    restore_history(step_start_);
   }
   // --- parallel (src/parallel/): the subdomain of this process, null with one process --------
   void set_domain(std::shared_ptr<parallel::SlabDomain<D>> d) { domain_ = std::move(d); }
@@ -251,6 +261,7 @@ public:
 
   /// Advances one time step, never beyond t_stop. Returns the dt used.
   double step(double t_stop, const ViewHook& on_initial_view = {}) {
+    save_step_start();
     const std::uint64_t pairs_before = pairs_;
     compute_rates(t_);
     if (stage_observer_) stage_observer_(0, view_);
@@ -461,13 +472,8 @@ private:
     // serial scan), then described by the scan below from there.
     std::size_t first = p_.size();
 #pragma omp parallel for schedule(static) reduction(min : first)
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      bool ok = std::isfinite(p_.rho[i]) && p_.rho[i] > 0.0;
-      for (int k = 0; k < D; ++k)
-        ok = ok && std::isfinite(p_.pos[i][k]) && std::isfinite(p_.vel[i][k]) &&
-             p_.pos[i][k] >= domain_min_[k] && p_.pos[i][k] <= domain_max_[k];
-      if (!ok) first = std::min(first, i);
-    }
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      if (bad_particle(i)) first = std::min(first, i);
     for (std::size_t i = first; i < p_.size(); ++i) {
       const char* what = nullptr;
       for (int k = 0; k < D && !what; ++k) {
@@ -484,6 +490,46 @@ private:
             what = "particle left the domain";
       if (what) throw BlowUp(describe(i, what));
     }
+  }
+
+  /// A value that is not finite, a density that is not positive, a position out of the domain.
+  bool bad_particle(std::size_t i) const {
+    bool ok = std::isfinite(p_.rho[i]) && p_.rho[i] > 0.0;
+    for (int k = 0; k < D; ++k)
+      ok = ok && std::isfinite(p_.pos[i][k]) && std::isfinite(p_.vel[i][k]) &&
+           p_.pos[i][k] >= domain_min_[k] && p_.pos[i][k] <= domain_max_[k];
+    return !ok;
+  }
+
+  void restore_history(const History& h) {
+    t_ = h.time;
+    dt_ = h.dt;
+    step_ = h.steps;
+    pairs_ = h.pair_interactions;
+    rhs_evals_ = h.rhs_evaluations;
+    crossings_ = h.wall_crossings;
+    max_ghosts_ = h.max_ghosts;
+    crossing_stats_ = h.crossing_stats;
+    if (h.safeguard_impulse.size() == walls_.size()) safeguard_impulse_ = h.safeguard_impulse;
+    safeguard_work_ = h.safeguard_work;
+    shift_energy_ = h.shift_energy;
+  }
+
+  /// The history at the start of the step (return_to_step_start), assigned in place: no
+  /// allocation once the walls' vectors have their size.
+  void save_step_start() {
+    History& h = step_start_;
+    h.time = t_;
+    h.dt = dt_;
+    h.steps = step_;
+    h.pair_interactions = pairs_;
+    h.rhs_evaluations = rhs_evals_;
+    h.wall_crossings = crossings_;
+    h.max_ghosts = max_ghosts_;
+    h.crossing_stats = crossing_stats_;
+    h.safeguard_impulse = safeguard_impulse_;
+    h.safeguard_work = safeguard_work_;
+    h.shift_energy = shift_energy_;
   }
 
   std::string describe(std::size_t i, const char* what) const {
@@ -520,6 +566,7 @@ private:
   std::vector<Vec<D>> safeguard_impulse_, stage_kick_;
   double safeguard_work_ = 0.0, forcing_power_ = 0.0, rates_time_ = 0.0;
   std::array<double, 2> shift_energy_{};
+  History step_start_; ///< the history at the start of the current step (save_step_start)
 
   /// Adds the energy of the step's shifts (shift_energy()), after they were applied: a serial
   /// sum over this process's particles in their order, then (parallel) over the processes, so
