@@ -20,7 +20,8 @@ echo
 PYTHONPATH="$(dirname "$0")/../python" /usr/bin/python3 -m houle_tools.plot_series "$out"
 echo
 echo "Demo finished. Results are in $out/:"
-echo "  $out/particles.pvd    particles over time (open in ParaView)"
+echo "  $out/scene.pvd        the particles in their tank over time (open in ParaView)"
+echo "  $out/particles.pvd    the particles alone over time"
 echo "  $out/frames/          PNG frames of the particles coloured by pressure (houle render)"
 echo "  $out/plots/probes.png pressure on the downstream wall against time"
 echo "  $out/plots/gauges.png free-surface elevation at x = 0.3 m and 1.0 m against time"

@@ -180,10 +180,10 @@ TEST(Cli, AGarbageRunEndsSuspectWithExitCodeSix) {
   EXPECT_FALSE(f["max_density_error"]["ok"].get<bool>());
   EXPECT_GT(f["max_density_error"]["value"].get<double>(), 0.5); // 0.78 when written
   EXPECT_FALSE(f["wall_crossings_per_particle_step"]["ok"].get<bool>());
-  EXPECT_TRUE(f["particles_lost"]["ok"].get<bool>());
+  EXPECT_TRUE(f["particle_count_change"]["ok"].get<bool>());
   for (const char* name :
-       {"max_density_error", "energy_created", "wall_crossings_per_particle_step", "particles_lost",
-        "smallest_step_ratio"})
+       {"max_density_error", "energy_created", "wall_crossings_per_particle_step",
+        "particle_count_change", "smallest_step_ratio"})
     EXPECT_NE(bad.output.find(name), std::string::npos) << name << " not explained";
   // Without --strict: the same warning and verdict, exit code 0.
   const Result warned = run("run " + dam + " --out " + (dir / "warned").string() + garbage);

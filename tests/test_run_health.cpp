@@ -97,12 +97,33 @@ TEST(RunHealth, CrossingsPerParticleStepPastTheLimitAreSuspect) {
   EXPECT_NEAR(figure(h, "wall_crossings_per_particle_step").value, 1.001e-3, 1e-15);
 }
 
-TEST(RunHealth, ALostParticleIsSuspect) {
-  RunHealthMonitor::Totals t = totals();
-  t.particles_end = 999;
-  const RunHealth h = judge(still_rows(5), t);
-  EXPECT_FALSE(h.ok());
-  EXPECT_DOUBLE_EQ(figure(h, "particles_lost").value, 1.0);
+TEST(RunHealth, ALostOrAGainedParticleIsSuspect) {
+  for (const std::uint64_t end : {999u, 1001u}) {
+    RunHealthMonitor::Totals t = totals();
+    t.particles_end = end;
+    const RunHealth h = judge(still_rows(5), t);
+    EXPECT_FALSE(h.ok()) << end;
+    EXPECT_DOUBLE_EQ(figure(h, "particle_count_change").value, 1.0);
+  }
+}
+
+// A row at every step, each second step shortened to a third to land on an output instant (a
+// probe sampled at every other step): the windows of 20 steps keep the ratio near 1.
+TEST(RunHealth, RowsAtEveryStepWithLandingStepsAreHealthy) {
+  std::vector<RunHealthMonitor::Row> rows;
+  double t = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    RunHealthMonitor::Row r;
+    r.time = t;
+    r.step = k;
+    r.max_density_error = 0.01;
+    r.energy = {r.time, 0.0, -100.0, 0.1, 0.0, 0.0, 0.0};
+    rows.push_back(r);
+    t += k % 2 == 0 ? 1e-4 : 1e-4 / 3.0;
+  }
+  const RunHealth h = judge(rows);
+  EXPECT_NEAR(figure(h, "smallest_step_ratio").value, 1.0, 1e-9);
+  EXPECT_TRUE(h.ok());
 }
 
 // The energy figure is probes/energy_budget.hpp's check: a rest R that rises above the

@@ -18,7 +18,8 @@ class VtuError(ValueError):
 
 
 def read_vtk(path):
-    """The data set VTK's reader makes of `path` (.vtu, or .pvtu with its pieces). Raises
+    """The data set VTK's reader makes of `path` (.vtu, .pvtu with its pieces, or the .vtp of a
+    run's walls). Raises
     VtuError with VTK's messages where the reader reports any error or warning: VTK itself
     returns an empty data set for a file it cannot read."""
     log = vtk.vtkStringOutputWindow()
@@ -26,6 +27,7 @@ def read_vtk(path):
     vtk.vtkOutputWindow.SetInstance(log)
     try:
         reader = (vtk.vtkXMLPUnstructuredGridReader() if str(path).endswith(".pvtu")
+                  else vtk.vtkXMLPolyDataReader() if str(path).endswith(".vtp")
                   else vtk.vtkXMLUnstructuredGridReader())
         reader.SetFileName(str(path))
         reader.Update()

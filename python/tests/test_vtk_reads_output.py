@@ -27,6 +27,7 @@ from houle_tools.mpi import mpi_env, mpirun
 vtk = pytest.importorskip("vtk", reason="VTK's Python bindings (Debian python3-vtk9, installed by "
                           "`make deps`) are not installed: the VTK reading test is skipped")
 from houle_tools.vtu_reader import VtuError, arrays_of, read_vtk  # noqa: E402 (needs vtk)
+from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 # The arrays a run writes by default (docs/running.md, "Particle snapshots"), with their
 # components.
@@ -120,6 +121,51 @@ def water_height_3d(out):
     import tomllib
     used = tomllib.loads((out / "used-parameters.toml").read_text())
     return max(f["max"][2] for f in used["fluid"])
+
+
+def judge_tank(run_dir, dim):
+    """scene.pvd, read as VTK's ParaView reader does (the collection's parts): the particles
+    (part 0) and the walls (part 1) at every time of particles.pvd, each walls file read by VTK's
+    vtkXMLPolyDataReader: one cell per wall of the case (lines in 2D, polygons in 3D), the `wall`
+    cell array in case order, every point in the domain box. Returns the walls' data sets."""
+    scene = ElementTree.parse(run_dir / "scene.pvd").getroot()
+    sets = list(scene.iter("DataSet"))
+    particles = [(s.get("timestep"), s.get("file")) for s in sets if s.get("part") == "0"]
+    walls = [(s.get("timestep"), s.get("file")) for s in sets if s.get("part") == "1"]
+    series = [(s.get("timestep"), s.get("file"))
+              for s in ElementTree.parse(run_dir / "particles.pvd").getroot().iter("DataSet")]
+    assert particles == series
+    assert [t for t, _ in walls] == [t for t, _ in series]
+    out = []
+    for t, f in walls:
+        data = read_vtk(run_dir / f)
+        cells = data.GetNumberOfLines() if dim == 2 else data.GetNumberOfPolys()
+        assert cells == data.GetNumberOfCells(), f
+        wall = vtk_to_numpy(data.GetCellData().GetArray("wall"))
+        assert list(wall) == sorted(wall), f
+        assert float(arrays_of(data)["TimeValue"][0]) == pytest.approx(float(t), rel=1e-12)
+        out.append(data)
+    return out
+
+
+def test_vtk_reads_the_tank(houle, tmp_path):
+    """The dam break's tank in 2D (three lines: floor, left wall, downstream wall; the floor from
+    x = 0 to 1.61 m at z = 0) and in 3D (five rectangles, the floor 0.6 x 0.2 m at z = 0)."""
+    two = run_houle(houle, "dam_break_2d.toml", tmp_path / "2d", "simulation.dx=0.02",
+                    "simulation.t_end=0.004", "output.interval=0.002")
+    for data in judge_tank(two, 2):
+        assert data.GetNumberOfLines() == 3
+        floor = vtk_to_numpy(data.GetPoints().GetData())[:2]
+        np.testing.assert_allclose(sorted(floor[:, 0]), [0.0, 1.61], atol=1e-12)
+        np.testing.assert_allclose(floor[:, 1], 0.0, atol=1e-12)
+    three = run_houle(houle, "dam_break_3d.toml", tmp_path / "3d", "simulation.dx=0.04",
+                      "simulation.t_end=0.002", "output.interval=0.001")
+    for data in judge_tank(three, 3):
+        assert data.GetNumberOfPolys() == 5
+        floor = vtk_to_numpy(data.GetPoints().GetData())[:4]
+        np.testing.assert_allclose(floor[:, 2], 0.0, atol=1e-12)
+        np.testing.assert_allclose(np.ptp(floor[:, 0]) * np.ptp(floor[:, 1]), 0.6 * 0.2,
+                                   rtol=1e-12)
 
 
 @pytest.mark.skipif(not MPIEXEC, reason="HOULE_MPIEXEC unset (houle built without MPI, or run "

@@ -131,7 +131,7 @@ std::string check_text(const CaseEstimate& e) {
                      CaseEstimate::kBuildLimit);
   for (const BoundaryInfo& b : e.boundaries) {
     std::string what = b.shape;
-    if (b.shape != "plane")
+    if (b.shape != "plane" && e.built)
       what +=
           fmt::format(", {} {}, {} {:.6g} m{}", b.faces, e.dimension == 2 ? "edges" : "triangles",
                       e.dimension == 2 ? "area" : "volume", b.measure, e.dimension);

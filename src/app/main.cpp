@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <new>
 #include <omp.h>
@@ -44,6 +45,26 @@ std::string shell_quote(const std::string& arg) {
   for (char c : arg)
     q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
+}
+
+/// The health verdict of a run (docs/running.md, "Health verdict"): a line per figure, and a
+/// warning when it is suspect.
+void print_health(const houle::RunSummary& s, bool strict) {
+  if (!s.health_known) return;
+  fmt::print("health{}: {} (docs/running.md, \"Health verdict\")\n", s.interrupted ? " so far" : "",
+             s.health.ok() ? "healthy" : "SUSPECT");
+  for (const houle::RunHealth::Figure& f : s.health.figures)
+    fmt::print("  {:<33} {:>10}  ({} {:.3g}) {}: {}\n", f.name,
+               f.known ? fmt::format("{:.3g}", f.value) : std::string("-"),
+               f.upper ? "at most" : "at least", f.limit, f.ok() ? "ok" : "PAST THE LIMIT",
+               f.meaning);
+  if (s.suspect) {
+    std::fflush(stdout); // the warning after the figures it points to
+    fmt::print(stderr,
+               "warning: the run is suspect: a figure of its health verdict is past its limit "
+               "(above); read its results with care{}\n",
+               strict ? fmt::format(" (--strict: exit code {})", kExitSuspect) : "");
+  }
 }
 
 /// The command line that resumes this run: the same arguments, --resume instead of --restart
@@ -171,17 +192,25 @@ int main(int argc, char** argv) {
     }
     // The memory the run needs, before anything is allocated or written (docs/running.md,
     // "Memory and disk"); on several processes each checks its own share.
+    // Processes on one machine share its memory: each needs its share times their number there
+    // (mpirun's OMPI_COMM_WORLD_LOCAL_SIZE). Every process agrees on the refusal.
     const houle::MemoryEstimate need = houle::estimate_memory(config, world.size());
-    if (const auto free = houle::memory_available(); free && need.run_bytes > *free) {
+    const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    const double here = local ? std::max(1.0, std::atof(local)) : 1.0;
+    const auto free = houle::memory_available();
+    if (world.any(free && here * need.run_bytes > *free)) {
       if (world.is_root())
         fmt::print(stderr,
                    "error: {}: the run needs about {} of memory{} ({} fluid particles at dx = {} "
-                   "m) and this machine has {} free: nothing was run or written. A larger "
+                   "m){} and this machine has {} free: nothing was run or written. A larger "
                    "simulation.dx (memory falls as dx^{}), more processes under mpirun, or a "
                    "machine with more memory (houle check shows the figure)\n",
                    case_path, houle::format_bytes(need.run_bytes),
                    world.size() > 1 ? " per process" : "", need.fluid_particles,
-                   config.simulation.dx, houle::format_bytes(*free), config.simulation.dimension);
+                   config.simulation.dx,
+                   here > 1 ? fmt::format(", {:.0f} processes on this machine", here) : "",
+                   free ? houle::format_bytes(*free) : std::string("too little"),
+                   config.simulation.dimension);
       return kExitMemory;
     }
     houle::RunOptions opt;
@@ -206,6 +235,7 @@ int main(int argc, char** argv) {
     if (!world.is_root()) // the same code on all
       return s.interrupted ? kExitInterrupted : strict && s.suspect ? kExitSuspect : 0;
     if (s.interrupted) {
+      print_health(s, false); // of the run so far
       fmt::print(stderr,
                  "\ninterrupted at t = {:.6g} s, step {}; outputs and checkpoint {} written\n"
                  "resume with{}:\n  {}\n",
@@ -215,7 +245,8 @@ int main(int argc, char** argv) {
       return kExitInterrupted;
     }
     fmt::print("done: {} particles, {} steps, t = {:.4g} s in {} ({:.2f} Mparticle-steps/s); "
-               "wall crossings {}\nresults in {}/ (particles.pvd opens in ParaView)\n",
+               "wall crossings {}\nresults in {}/ (scene.pvd opens in ParaView: the particles in "
+               "their tank)\n",
                s.fluid_particles, s.steps, s.simulated_time,
                houle::app::ProgressReporter::format_seconds(s.wall_seconds),
                1e-6 * static_cast<double>(s.fluid_particles * s.steps) /
@@ -235,24 +266,8 @@ int main(int argc, char** argv) {
                    "the surface band\n",
                    e.shift_inside, e.shift_band);
     }
-    if (s.health_known) {
-      fmt::print("health: {} (docs/running.md, \"Health verdict\")\n",
-                 s.health.ok() ? "healthy" : "SUSPECT");
-      for (const houle::RunHealth::Figure& f : s.health.figures)
-        fmt::print("  {:<33} {:>10}  ({} {:.3g}) {}: {}\n", f.name,
-                   f.known ? fmt::format("{:.3g}", f.value) : std::string("-"),
-                   f.upper ? "at most" : "at least", f.limit, f.ok() ? "ok" : "PAST THE LIMIT",
-                   f.meaning);
-      if (s.suspect) {
-        std::fflush(stdout); // the warning after the figures it points to
-        fmt::print(stderr,
-                   "warning: the run is suspect: a figure of its health verdict is past its "
-                   "limit (above); read its results with care{}\n",
-                   strict ? fmt::format(" (--strict: exit code {})", kExitSuspect) : "");
-        if (strict) return kExitSuspect;
-      }
-    }
-    return 0;
+    print_health(s, strict);
+    return strict && s.suspect ? kExitSuspect : 0;
   } catch (const houle::BlowUp& e) {
     const std::filesystem::path out = out_dir.empty() ? config.output.dir : out_dir;
     fmt::print(stderr, "\nerror: {}\nthe outputs written before the blow-up are intact in {}/\n",

@@ -331,6 +331,29 @@ template <int D> std::vector<Vec<D>> Solid<D>::outline() const {
   return out;
 }
 
+template <int D> std::vector<std::array<Vec<D>, D>> Solid<D>::surface() const {
+  std::vector<std::array<Vec<D>, D>> out;
+  if constexpr (D == 2) {
+    const auto& poly = g_->polygon;
+    for (auto e = poly.edges_begin(); e != poly.edges_end(); ++e)
+      out.push_back({Vec<2>{{CGAL::to_double(e->source().x()), CGAL::to_double(e->source().y())}},
+                     Vec<2>{{CGAL::to_double(e->target().x()), CGAL::to_double(e->target().y())}}});
+  } else {
+    const Mesh& m = g_->mesh;
+    for (const Mesh::Face_index f : m.faces()) {
+      std::array<Vec<3>, 3> t{};
+      std::size_t k = 0;
+      for (const Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+        if (k == 3) break;
+        const K::Point_3& p = m.point(v);
+        t[k++] = Vec<3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+      }
+      out.push_back(t);
+    }
+  }
+  return out;
+}
+
 template <int D> std::size_t Solid<D>::faces() const {
   if constexpr (D == 2)
     return g_->edges.size();

@@ -82,7 +82,10 @@ public:
   /// The vertices of a 2D solid's polygon, counter-clockwise (to draw it); empty in 3D.
   std::vector<Vec<D>> outline() const;
   std::size_t faces() const; ///< edges (2D) or triangles (3D)
-  double measure() const;    ///< area (2D) or volume (3D)
+  /// Every face of the whole surface (the parts wetted() leaves out included), to draw it: the
+  /// edges of a 2D solid (2 points each), the triangles of a 3D one (3 points, outward order).
+  std::vector<std::array<Vec<D>, D>> surface() const;
+  double measure() const; ///< area (2D) or volume (3D)
 
   explicit Solid(std::shared_ptr<const detail::SolidGeometry<D>> g) : g_(std::move(g)) {}
 

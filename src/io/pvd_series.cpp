@@ -45,4 +45,22 @@ void PvdSeries::write() const {
   write_file_atomic(path_, out);
 }
 
+void write_scene_pvd(const std::filesystem::path& path,
+                     const std::vector<PvdSeries::Entry>& particles,
+                     const std::vector<std::string>& walls) {
+  std::string out = "<?xml version=\"1.0\"?>\n"
+                    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                    "  <Collection>\n";
+  auto it = std::back_inserter(out);
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    fmt::format_to(it, "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                   particles[k].time, xml_escape_attribute(particles[k].file));
+    if (k < walls.size())
+      fmt::format_to(it, "    <DataSet timestep=\"{}\" group=\"\" part=\"1\" file=\"{}\"/>\n",
+                     particles[k].time, xml_escape_attribute(walls[k]));
+  }
+  out += "  </Collection>\n</VTKFile>\n";
+  write_file_atomic(path, out);
+}
+
 } // namespace houle

@@ -43,4 +43,11 @@ private:
   std::vector<Entry> entries_;
 };
 
+/// A collection of two parts per instant (docs/running.md, "The tank in ParaView"): part 0 the
+/// particles of `particles`, part 1 the file `walls[k]` at the time of particles[k]; written
+/// atomically. ParaView opens it as one multiblock data set a time step. Throws IoError.
+void write_scene_pvd(const std::filesystem::path& path,
+                     const std::vector<PvdSeries::Entry>& particles,
+                     const std::vector<std::string>& walls);
+
 } // namespace houle

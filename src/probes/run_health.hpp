@@ -12,12 +12,12 @@
 // - wall crossings per particle-step: how often the safeguard had to put a particle back inside
 //   a wall in one step (every crossing is a particle the walls did not hold). Above
 //   kCrossingsPerParticleStep the water near the walls is the safeguard's, not the scheme's.
-// - particles lost: fluid particles at the end against the start (none leave: a particle out of
-//   the domain is a blow-up; a difference is a fault of the decomposition).
-// - the smallest time step against the first: the mean step over each interval between two
-//   diagnostics rows (time / steps, so that the shortened steps landing on output instants do
-//   not count), against the first interval's. Below kStepRatio the accelerations grew more than
-//   25 times (dt ~ sqrt(eps / a)) or the speeds approached c0: a run on its way to a blow-up.
+// - particle count change: fluid particles at the end against the start (none leave: a particle
+//   out of the domain is a blow-up; a difference is a fault of the decomposition).
+// - the smallest time step against the first: the mean step (time / steps) over windows of at
+//   least 20 steps between diagnostics rows, so that the shortened steps landing on output
+//   instants do not count, against the first window's. Below kStepRatio the accelerations grew more
+//   than 25 times (dt ~ sqrt(eps / a)) or the speeds approached c0: a run on its way to a blow-up.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -56,9 +56,8 @@ struct RunHealth {
   }
 };
 
-/// Follows a run's diagnostics series row by row and gives the verdict at any time: at the end of
-/// the run, or at every row under --strict. Every process of a parallel run holds one, fed the
-/// same global rows, so that they all come to the same verdict.
+/// Follows a run's diagnostics series row by row and gives the verdict at the end of the run (the
+/// first process's, which writes the series; the others are told the outcome).
 class RunHealthMonitor {
 public:
   /// One row of diagnostics.csv (its columns of the same names; J, or J/m in 2D).
@@ -77,24 +76,30 @@ public:
     ++rows_;
     density_error_ = std::max(density_error_, r.max_density_error);
     energy_.add(r.energy, particles);
-    // The mean step of the interval since the previous row; the first interval is the reference.
-    if (rows_ > 1 && r.step > last_step_) {
-      const double dt = (r.time - last_time_) / (r.step - last_step_);
+    // The mean step over windows of at least kWindowSteps steps between rows (rows closer than
+    // that are joined): a step shortened to land on an output instant moves a window's mean by
+    // less than 1/kWindowSteps. The first window is the reference.
+    if (rows_ == 1) {
+      window_time_ = r.time;
+      window_step_ = r.step;
+    } else if (r.step - window_step_ >= kWindowSteps) {
+      const double dt = (r.time - window_time_) / (r.step - window_step_);
       if (first_dt_ == 0.0) first_dt_ = smallest_dt_ = dt;
       smallest_dt_ = std::min(smallest_dt_, dt);
+      window_time_ = r.time;
+      window_step_ = r.step;
     }
-    last_time_ = r.time;
-    last_step_ = r.step;
   }
 
   RunHealth verdict(const Totals& t) const;
   const EnergyCheck& energy() const { return energy_; }
 
 private:
+  static constexpr double kWindowSteps = 20.0;
   std::size_t rows_ = 0;
   double density_error_ = 0.0;
   EnergyCheck energy_;
-  double last_time_ = 0.0, last_step_ = 0.0, first_dt_ = 0.0, smallest_dt_ = 0.0;
+  double window_time_ = 0.0, window_step_ = 0.0, first_dt_ = 0.0, smallest_dt_ = 0.0;
 };
 
 inline RunHealth RunHealthMonitor::verdict(const Totals& t) const {
@@ -131,13 +136,14 @@ inline RunHealth RunHealthMonitor::verdict(const Totals& t) const {
        "the walls held the water (the safeguard seldom had to put a particle back)",
        "the walls did not hold the water: particles crossed them often and were put back by "
        "the safeguard, so the flow near the walls is not the scheme's"});
-  add("particles_lost", true,
-      static_cast<double>(t.particles_start) - static_cast<double>(t.particles_end), 0.0, true,
-      {"", "every fluid particle is still there",
-       "fluid particles went missing (a fault of the domain decomposition)"});
+  add("particle_count_change", true,
+      std::abs(static_cast<double>(t.particles_end) - static_cast<double>(t.particles_start)), 0.0,
+      true,
+      {"", "every fluid particle is still there, and no other",
+       "fluid particles went missing or appeared (a fault of the domain decomposition)"});
   add("smallest_step_ratio", first_dt_ > 0.0, smallest_dt_ / std::max(first_dt_, 1e-300),
       RunHealth::kStepRatio, false,
-      {"fewer than two diagnostics rows: the time step was not followed",
+      {"fewer than 20 steps between the diagnostics rows: the time step was not followed",
        "the time step did not collapse",
        "the time step collapsed: the accelerations or speeds grew far beyond their start, as "
        "before a blow-up"});

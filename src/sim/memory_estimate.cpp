@@ -82,7 +82,9 @@ MemoryEstimate estimate_memory(const CaseConfig& c, int processes) {
   const OutputSpec& o = c.output;
   const double t_end = c.simulation.t_end;
   const double interval = o.interval > 0.0 ? o.interval : t_end / 20.0;
-  e.snapshots = static_cast<std::uint64_t>(std::floor(t_end / interval + 1e-9)) + 1;
+  // t = 0, every interval, and t_end when it is not one of them (sim/runner.cpp).
+  const double whole = std::floor(t_end / interval + 1e-9);
+  e.snapshots = static_cast<std::uint64_t>(whole) + 1 + (t_end > whole * interval * (1 + 1e-9));
   e.snapshot_bytes = n * snapshot_bytes_per_particle(o);
   // A checkpoint: 52 B per particle in 2D, 68 in 3D (docs/running.md, "Checkpoint files").
   e.checkpoint_bytes = n * (two ? 52.0 : 68.0);

@@ -12,6 +12,7 @@
 #include <optional>
 #include <sys/resource.h>
 
+#include "boundary/wall_mesh.hpp"
 #include "houle/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case_file.hpp"
@@ -23,6 +24,7 @@
 #include "io/pvd_series.hpp"
 #include "io/pvtu_writer.hpp"
 #include "io/run_manifest.hpp"
+#include "io/vtp_writer.hpp"
 #include "io/vtu_writer.hpp"
 #include "parallel/communicator.hpp"
 #include "parallel/global_checkpoint.hpp"
@@ -127,6 +129,8 @@ public:
     domain_box<D>(c, lo, hi);
     z_lo_ = lo[D - 1];
     z_hi_ = hi[D - 1];
+    box_lo_ = lo;
+    box_hi_ = hi;
     if (c.output.forces) start_force_meter(); // every process: the wall forces are global sums
     start_energy_meter();
     particles_start_ =
@@ -159,6 +163,11 @@ public:
       pvd_.emplace(PvdSeries::restore(opt.out_dir / "particles.pvd", restart_pvd()));
       if (!pvd_->entries().empty()) last_snapshot_time_ = pvd_->entries().back().time;
       remove_later_snapshots();
+      write_scene();
+      // The states an earlier part of the run left at its blow-up: this part replaces them.
+      std::error_code ec;
+      for (const char* f : {"blow-up-failing.vtu", "blow-up-last-good.vtu"})
+        std::filesystem::remove(opt.out_dir / f, ec);
     } else {
       pvd_.emplace(opt.out_dir / "particles.pvd");
     }
@@ -647,10 +656,36 @@ private:
       name = pvtu_name(field_.next);
       if (root_) write_pvtu(opt_.out_dir / name, fields, pieces);
     }
-    if (root_) pvd_->add(solver_.time(), name);
+    if (root_) {
+      pvd_->add(solver_.time(), name);
+      write_walls(field_.next);
+    }
     ++field_.next;
     flush_series();
   }
+
+  /// The walls at the time of snapshot k (boundary/wall_mesh.hpp): walls_k.vtp, and scene.pvd,
+  /// particles and walls a time step (docs/running.md, "The tank in ParaView"). The root's.
+  void write_walls(std::uint64_t k) {
+    const WallMesh<D> mesh = wall_mesh(solver_.walls(), solver_.time(), box_lo_, box_hi_);
+    std::vector<double> xyz;
+    for (const Vec<D>& p : mesh.points)
+      for (int a = 0; a < 3; ++a)
+        xyz.push_back(a < D ? p[a] : 0.0);
+    const std::string name = walls_name(k);
+    own_file(name);
+    write_vtp(opt_.out_dir / name,
+              {xyz, mesh.connectivity, mesh.offsets, mesh.wall, "wall", D == 2}, solver_.time());
+    write_scene();
+  }
+  void write_scene() {
+    std::vector<std::string> walls;
+    for (std::size_t k = 0; k < pvd_->entries().size(); ++k)
+      walls.push_back(walls_name(k));
+    own_file("scene.pvd");
+    write_scene_pvd(opt_.out_dir / "scene.pvd", pvd_->entries(), walls);
+  }
+  static std::string walls_name(std::uint64_t k) { return fmt::format("walls_{:06d}.vtp", k); }
 
   VtuCompression compression() const {
     return c_.output.compression == "zlib" ? VtuCompression::zlib : VtuCompression::none;
@@ -1061,6 +1096,7 @@ private:
       found = fs::remove(opt_.out_dir / pvtu_name(k), ec) || found;
       for (int r = 0; fs::remove(opt_.out_dir / piece_name(k, r), ec); ++r)
         found = true;
+      fs::remove(opt_.out_dir / walls_name(k), ec);
       if (!found) break;
     }
   }
@@ -1126,7 +1162,9 @@ private:
       j["failure"] = s.failure;
       j["failure_files"] = {{"failing_state", "blow-up-failing.vtu"},
                             {"last_good_state", "blow-up-last-good.vtu"},
-                            {"last_good_checkpoint", last_checkpoint_.string()}};
+                            {"last_good_checkpoint",
+                             opt_.checkpoints ? nlohmann::ordered_json(last_checkpoint_.string())
+                                              : nlohmann::ordered_json()}};
     }
     j["checkpoint"] = last_checkpoint_.string();
     j["threads"] = s.threads;
@@ -1204,6 +1242,7 @@ private:
   std::filesystem::path last_checkpoint_;
   std::vector<double> pressure_;
   double z_lo_ = 0.0, z_hi_ = 0.0;
+  Vec<D> box_lo_, box_hi_; ///< the domain box (sim/case_setup.hpp domain_box)
   // parallel (src/parallel/global_series.hpp)
   bool root_ = parallel::Communicator::world().is_root();
   std::vector<Vec<D>> probe_points_; ///< the sample points of every probe, probe after probe
