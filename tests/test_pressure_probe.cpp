@@ -152,6 +152,43 @@ TEST(PressureProbe, SensorOnAStillTankWallReadsHydrostaticPressure) {
   }
 }
 
+// Fixed wall particles are there with or without water, and one within the support of a single
+// fluid particle takes its whole pressure (boundary/wall_particle_values.hpp): a probe on a wall
+// with no water near it must read 0 (dry), not the wall particles' pressure; once the water
+// covers the kernel it reads the Shepard mean of water and wall. Three layers of wall particles
+// under y = 0 at 10 kPa, one fluid particle at 50 kPa.
+TEST(PressureProbe, WallParticlesAloneDoNotWetAProbe) {
+  const double dx = 0.01;
+  const TruncatedGaussian<2> kernel(1.33 * dx);
+  const TaitEos eos(1000.0, 20.0);
+  GhostSet<2> g;
+  for (int layer = 0; layer < 3; ++layer)
+    for (int k = -10; k <= 10; ++k) {
+      g.pos.push_back(Vec<2>{{(k + 0.5) * dx, -(layer + 0.5) * dx}});
+      g.vel.push_back(Vec<2>::zero());
+      g.rho.push_back(eos.density(1e4));
+      g.mass.push_back(g.rho.back() * dx * dx);
+      g.source.push_back(0);
+      g.walls.push_back(1);
+    }
+  const auto view_with_fluid_at = [&](double y, NeighborView<2>& v) {
+    ParticleSet<2> p;
+    const double rho = eos.density(5e4);
+    p.push_back(Vec<2>{{0.0, y}}, Vec<2>::zero(), rho, rho * dx * dx);
+    v.build(p, g, eos, kernel.radius());
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (v.is_ghost(k)) v.diffuses[k] = 0.0; // fixed wall particles
+  };
+  NeighborView<2> far, near;
+  view_with_fluid_at(1.0, far); // far out of the probe's support
+  EXPECT_EQ(probe_pressure(far, kernel, Vec<2>{{0.0, 0.0}}), 0.0) << "dry: no water near it";
+  // The fluid particle 0.005 m above the probe: W V about 0.17 of water, wet.
+  view_with_fluid_at(0.5 * dx, near);
+  const double p = probe_pressure(near, kernel, Vec<2>{{0.0, 0.0}});
+  EXPECT_GT(p, 1e4);
+  EXPECT_LT(p, 5e4);
+}
+
 /// Amplitude of the sine of frequency f in y(t) by least squares over whole periods.
 double amplitude(const std::vector<double>& t, const std::vector<double>& y, double f) {
   double sc = 0, ss = 0, cc = 0, sn = 0, cs = 0;

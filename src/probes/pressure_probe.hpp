@@ -3,7 +3,11 @@
 //   P(x) = sum_j P_j W(x - x_j) V_j / sum_j W(x - x_j) V_j,
 // over fluid particles and their wall ghosts. The ghosts complete the kernel at a wall, so a probe
 // placed on a wall reads the wall pressure without the half-kernel bias of fluid-only sums. A
-// probe whose kernel is nearly empty (sum_j W V_j below kDryThreshold) is dry and reads 0.
+// probe whose kernel is nearly empty of water (sum_j W V_j below kDryThreshold, over every entry
+// but the fixed wall particles) is dry and reads 0: the wall particles are there with or without
+// water, and one within the support of a single fluid particle takes its whole pressure
+// (boundary/wall_particle_values.hpp), so counted in that sum they would make a probe above the
+// water read the pressure of the water below it.
 //
 // A probe with a sensing area (a transducer's face on a wall, diameter d) reports the mean of
 // that pressure over the area, sum_k w_k P(x_k) with the sample points and weights of
@@ -23,13 +27,14 @@ inline constexpr double kDryThreshold = 0.1;
 
 template <int D>
 double probe_pressure(const NeighborView<D>& v, const TruncatedGaussian<D>& w, const Vec<D>& x) {
-  double sum_p = 0.0, sum_w = 0.0;
+  double sum_p = 0.0, sum_w = 0.0, water = 0.0;
   v.for_each_near(x, w.radius2(), [&](std::uint32_t l, const Vec<D>&, double r2) {
     const double wv = w.value(r2) * v.vol[l];
     sum_p += v.pressure(l) * wv;
     sum_w += wv;
+    water += wv * v.diffuses[l]; // 0 for a fixed wall particle
   });
-  return sum_w < kDryThreshold ? 0.0 : sum_p / sum_w;
+  return water < kDryThreshold ? 0.0 : sum_p / sum_w;
 }
 
 /// The points of a sensing area and their weights (summing to 1).
