@@ -224,6 +224,21 @@ TEST(CaseFile, PolygonLatticePointsOnAnEdgeAreOutsideWhateverTheRounding) {
   }
 }
 
+// A probe or a gauge where no fluid can ever be (behind a fixed wall, outside the [domain]) is an
+// error naming its table's line, not a series of zeros or NaN.
+TEST(CaseFile, ProbesAndGaugesWhereNoFluidCanBeAreErrors) {
+  expect_error(with(dam_break, "point = [1.61, 0.003]", "point = [50, -3]"), "[[probe]]",
+               {"[[probe]] 'probe0': point [50.0, -3.0] is 3 m behind wall 'bottom'"});
+  expect_error(with(dam_break, "point = [1.61, 0.003]", "point = [1.7, 0.1]"), "[[probe]]",
+               {"behind wall 'right'", "0.09 m"});
+  expect_error(with(dam_break, "position = [0.3]", "position = [-7]"), "[[gauge]]",
+               {"[[gauge]] 'H1': position [-7.0] is 7 m behind wall 'wall1'"});
+  expect_error(dam_break + "[domain]\nmin = [0.0, 0.0]\nmax = [1.0, 1.0]\n", "[[probe]]",
+               {"[[probe]] 'probe0': point [1.61, 0.003] is outside the [domain]"});
+  // On a wall (the wall probe of the dam break) and on the fluid side: accepted.
+  EXPECT_NO_THROW(parse_case(dam_break, "case.toml"));
+}
+
 TEST(CaseFile, SchemaDefaultsMatchStructDefaults) {
   // Code that builds a CaseConfig directly must get the documented defaults too.
   const CaseConfig parsed = parse_case(dam_break, "case.toml");
@@ -433,6 +448,25 @@ TEST(CaseFile, WarnsAboutLatticeMisfitAndLowSoundSpeed) {
                  {"does not fit wall 'wall1'", "particles at 6.3 mm instead of 5 mm",
                   "resize the block to min = [0.0, 0.0], max = [0.6, 0.3]"});
   expect_message(w[1], 0, {"c0 = 8 m/s is below the advised 17.2 m/s"});
+}
+
+// Durations and output counts no run can do (docs/case-file.md): a t_end of 1e30 s (at least
+// 1e32 steps at the acoustic bound), an output interval of 1 us over 1 s (a million snapshots), a
+// probe every 1 ns (a billion rows) are warnings naming the figure; the stock case has none.
+TEST(CaseFile, AbsurdDurationsAndOutputCountsAreWarned) {
+  const auto warnings = [](const std::string& text) {
+    return case_warnings(parse_case(text, "case.toml"));
+  };
+  EXPECT_TRUE(warnings(dam_break).empty());
+  const auto huge = warnings(with(dam_break, "t_end = 1.0", "t_end = 1e30"));
+  ASSERT_EQ(huge.size(), 1U);
+  expect_message(huge[0], 0, {"t_end = 1e+30 s needs at least", "time steps"});
+  const auto files = warnings(dam_break + "[output]\ninterval = 1e-6\n");
+  ASSERT_EQ(files.size(), 1U) << files.front();
+  expect_message(files[0], 0, {"writes 1000001 particle snapshots"});
+  const auto rows = warnings(dam_break + "[output]\nprobe_interval = 1e-9\n");
+  ASSERT_EQ(rows.size(), 1U);
+  expect_message(rows[0], 0, {"probe_interval = 1e-09 s writes 1e+09 rows of probes.csv"});
 }
 
 TEST(CaseFile, Overrides) {

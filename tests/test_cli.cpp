@@ -207,7 +207,8 @@ TEST(Cli, BlowUpExitsWithThreeAndKeepsEarlierOutputs) {
   const fs::path case_file = fs::path(HOULE_SOURCE_DIR) / "cases" / "dam_break_2d.toml";
   const Result r = run("run " + case_file.string() + " --out " + out.string() +
                        " --set simulation.dx=0.02 --set simulation.t_end=1" +
-                       " --set domain.min=[-0.1,-0.1] --set domain.max=[0.7,0.4]");
+                       " --set domain.min=[-0.1,-0.1] --set domain.max=[0.7,0.4]"
+                       " --set 'probe=[]' --set 'gauge=[]'");
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("particle"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("left the domain"), std::string::npos) << r.output;
@@ -232,7 +233,7 @@ TEST(Cli, ABlowUpLeavesTheFailingAndTheLastGoodStateAndACheckpoint) {
   const std::string args =
       "run " + (fs::path(HOULE_SOURCE_DIR) / "cases/dam_break_2d.toml").string() + " --out " +
       out.string() + " --set simulation.dx=0.02 --set simulation.t_end=1" +
-      " --set domain.min=[-0.1,-0.1] --set domain.max=[0.7,0.4]";
+      " --set domain.min=[-0.1,-0.1] --set domain.max=[0.7,0.4] --set 'probe=[]' --set 'gauge=[]'";
   const Result r = run(args);
   ASSERT_EQ(r.code, 3) << r.output;
   // "... step S: particle ID: particle left the domain ..."
@@ -270,6 +271,22 @@ TEST(Cli, ABlowUpLeavesTheFailingAndTheLastGoodStateAndACheckpoint) {
             std::string::npos)
       << "the same blow-up at the same step:" << step << "\n"
       << again.output;
+}
+
+// houle analyze-waves on a run without waves (a dam break): no gauge sees a steady wave train,
+// so it refuses, with the reason and exit code 2, and writes no wave-analysis.json (it used to
+// write NaN everywhere and exit 0).
+TEST(Cli, AnalyzeWavesRefusesARunWithoutWaves) {
+  const fs::path out = temp_dir("analyze_dam_break");
+  const Result r = run("run " + (fs::path(HOULE_SOURCE_DIR) / "cases/dam_break_2d.toml").string() +
+                       " --out " + (out / "run").string() +
+                       " --threads 1 --set simulation.dx=0.02 --set simulation.t_end=0.3");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Result a =
+      run("analyze-waves " + (out / "run").string() + " --period 1 --depth 0.3 --amplitude 0.01");
+  EXPECT_EQ(a.code, 2) << a.output;
+  EXPECT_NE(a.output.find("nothing to analyse"), std::string::npos) << a.output;
+  EXPECT_FALSE(fs::exists(out / "run" / "wave-analysis.json"));
 }
 
 TEST(Cli, VersionAndHelp) {

@@ -146,7 +146,7 @@ TEST(EnergyBudget, WaveFlumeDampingRemovesEnergy) {
   const CaseConfig c =
       test::shipped_case("wave_flume_2d.toml",
                          {"simulation.dx=0.025", "simulation.t_end=" + std::to_string(1.5 * T),
-                          "wall.1.motion.ramp_periods=0.5", "fluid.0.max=[1.0, 0.305]",
+                          "wall.1.motion.ramp_periods=0.5", "gauge=[]", "fluid.0.max=[1.0, 0.305]",
                           "wall.2.point=[1.0, 0.0]", "damping.0.start=0.3", "damping.0.length=0.7",
                           "output.interval=10", "output.diagnostics_interval=0.01"});
   run(c, tmp.path());
@@ -177,10 +177,11 @@ TEST(EnergyBudget, ParticleShiftEnergyIsCountedByZone) {
     const CaseConfig c = test::shipped_case(
         "wave_flume_2d.toml",
         {"simulation.dx=0.025", "simulation.t_end=" + std::to_string(1.5 * T),
-         "wall.1.motion.ramp_periods=0.5", "fluid.0.max=[1.0, 0.305]", "wall.2.point=[1.0, 0.0]",
-         "damping.0.start=0.3", "damping.0.length=0.7", "output.interval=10",
-         "output.diagnostics_interval=0.01", "scheme.preset=\"low-dissipation\"",
-         "scheme.shifting=2.5", std::string("scheme.shifting_surface=\"") + surface + "\""});
+         "wall.1.motion.ramp_periods=0.5", "gauge=[]", "fluid.0.max=[1.0, 0.305]",
+         "wall.2.point=[1.0, 0.0]", "damping.0.start=0.3", "damping.0.length=0.7",
+         "output.interval=10", "output.diagnostics_interval=0.01",
+         "scheme.preset=\"low-dissipation\"", "scheme.shifting=2.5",
+         std::string("scheme.shifting_surface=\"") + surface + "\""});
     run(c, tmp.path());
     const Csv d = read_csv(tmp.path() / "diagnostics.csv");
     expect_budget_adds_up(d);
@@ -221,7 +222,7 @@ TEST(EnergyBudget, ShiftEnergyIsTheEnergyTheShiftMoves) {
     const CaseConfig c = test::shipped_case(
         "hydrostatic_tank_2d.toml",
         {"simulation.dx=0.0125", "simulation.t_end=1", "fluid.0.max=[0.2, 0.3]",
-         "wall.2.point=[0.2, 0.0]", "scheme.density_diffusion=\"delta\"",
+         "wall.2.point=[0.2, 0.0]", "probe=[]", "gauge=[]", "scheme.density_diffusion=\"delta\"",
          "scheme.flux_jump=\"linear\"", "scheme.shifting=" + std::to_string(beta),
          "scheme.shifting_surface=\"tangential\""});
     Solver<2> s = make_solver<2>(c);

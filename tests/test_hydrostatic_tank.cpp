@@ -32,7 +32,8 @@ template <int D> TankState run_tank(double t_end, double dx, std::vector<std::st
   if constexpr (D == 3)
     overrides.insert(overrides.end(),
                      {"fluid.0.max=[0.2, 0.1, 0.3]", "wall.2.point=[0.2, 0.0, 0.0]",
-                      "wall.4.point=[0.0, 0.1, 0.0]", "simulation.c0_factor=10"});
+                      "wall.4.point=[0.0, 0.1, 0.0]", "simulation.c0_factor=10",
+                      "probe=[]"}); // the dam break's probe is behind the moved front wall
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const CaseConfig c =
       test::shipped_case(D == 2 ? "hydrostatic_tank_2d.toml" : "dam_break_3d.toml", overrides);

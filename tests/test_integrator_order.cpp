@@ -138,7 +138,7 @@ std::vector<Vec<2>> standing_wave_positions(const std::string& integrator, doubl
   const CaseConfig c = test::shipped_case(
       "hydrostatic_tank_2d.toml",
       {"simulation.dx=0.025", "simulation.t_end=1.0", "fluid.0.max=[0.2,0.3]",
-       "wall.2.point=[0.2,0.0]", "simulation.eps_over_dx=1.267",
+       "wall.2.point=[0.2,0.0]", "probe=[]", "gauge=[]", "simulation.eps_over_dx=1.267",
        "simulation.integrator=\"" + integrator + "\"", fmt::format("simulation.dt_max={}", dt)});
   Solver<2> s = make_solver<2>(c);
   auto& p = s.particles();

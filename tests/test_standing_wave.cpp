@@ -47,6 +47,7 @@ StandingWaveResult run_standing_wave(double length, double depth, double amplitu
                        "wall.2.point=[" + num(length) + ",0.0,0.0]",
                        "wall.4.point=[0.0," + num(width) + ",0.0]", "simulation.c0_factor=10"});
   }
+  o.insert(o.end(), {"probe=[]", "gauge=[]"}); // the case's are behind the moved walls
   o.insert(o.end(), extra.begin(), extra.end());
   const CaseConfig c =
       test::shipped_case(D == 2 ? "hydrostatic_tank_2d.toml" : "dam_break_3d.toml", o);

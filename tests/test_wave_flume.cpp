@@ -32,12 +32,15 @@ TEST(WaveFlume, FirstGaugeSeesWavesOfThePaddlePeriod) {
   // dx = 0.025 m (12 layers), a one-period ramp, two periods in all, and the flume shortened to
   // 1 m (end wall at 1.0 m, damping from 0.6875 m = L) since the waves travel less than 0.7 m in
   // two periods: 480 particles, 2400 steps, 5 to 40 s on 2 shared threads.
-  const CaseConfig c = test::shipped_case(
+  CaseConfig c = test::shipped_case(
       "wave_flume_2d.toml",
       {"simulation.dx=0.025", "simulation.t_end=" + std::to_string(2 * T),
        "wall.1.motion.ramp_periods=1", "fluid.0.max=[1.0, 0.305]", "wall.2.point=[1.0, 0.0]",
        "damping.0.start=0.6875", "damping.0.length=0.3125", "output.interval=1.0",
-       "output.dir=\"" + out.string() + "\""});
+       "output.dir=\"" + out.string() + "\"", "gauge=[]"});
+  // The shipped flume's gauges in front of the moved end wall (those beyond it are refused).
+  for (const auto& g : test::shipped_case("wave_flume_2d.toml").gauges)
+    if (g.position[0] < 1.0) c.gauges.push_back(g);
   ASSERT_EQ(c.walls[1].motion.type, "piston_regular");
   ASSERT_EQ(c.dampings.size(), 1U);
   RunOptions o;
@@ -46,7 +49,8 @@ TEST(WaveFlume, FirstGaugeSeesWavesOfThePaddlePeriod) {
   EXPECT_NEAR(s.simulated_time, 2 * T, 1e-6);
 
   const Csv g = read_csv(out / "gauges.csv");
-  ASSERT_EQ(g.header.size(), 31U);
+  ASSERT_EQ(c.gauges.size(), 11U); // g01 to g11, 0.086 to 0.947 m
+  ASSERT_EQ(g.header.size(), 12U);
   const auto t = g.column("time");
   const auto e1 = g.column("g01");
   // The steady period after the ramp: [T, 2T].

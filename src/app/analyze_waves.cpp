@@ -87,6 +87,17 @@ int run(const Args& a) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
   }
+  // Nothing to analyse is an error, not a file of NaN: a run without a steady incident wave train
+  // at any gauge (a dam break, a run too short for the waves to reach the gauges).
+  if (res.used_gauges == 0) {
+    fmt::print(stderr,
+               "error: {}: no gauge of gauges.csv sees a steady incident wave train of at least "
+               "{} periods of {} s (after the ramp, the travel from the paddle at x = {} m at the "
+               "group speed, and before the reflections): nothing to analyse, nothing written. "
+               "analyze-waves measures the regular waves of a wave flume (docs/wave-flume.md)\n",
+               dir.string(), a.min_window_periods, a.period, o.paddle_x);
+    return kExitBadInput;
+  }
   if (std::isfinite(layout.paddle_period) &&
       std::abs(layout.paddle_period - a.period) > 1e-6 * a.period)
     res.warnings.push_back(fmt::format("--period {} differs from the paddle's period {}", a.period,

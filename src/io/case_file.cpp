@@ -182,6 +182,7 @@ private:
   void fill_output();
   void check_probes() const;
   void check_blocks_against_walls() const;
+  void check_probes_and_gauges() const;
   void check_blocks_overlap() const;
   void fill_and_check_c0();
 };
@@ -237,9 +238,20 @@ void CaseReader::apply_override(const std::string& text) {
     }
     start = dot_pos + 1;
   }
+  // "probe=[]": no [[probe]] at all (a case derived from another whose probes it does not want).
+  if (parts.size() == 1 && value_text == "[]") {
+    const auto* s = find_section(parts[0]);
+    if (s == nullptr || !s->array)
+      bad(fmt::format("only an array of tables ([[probe]], [[gauge]], ...) can be emptied with "
+                      "name=[]; '{}' is not one",
+                      parts[0]));
+    root_.erase(parts[0]);
+    return;
+  }
   if (parts.size() < 2 ||
       std::any_of(parts.begin(), parts.end(), [](const std::string& s) { return s.empty(); })) {
-    bad("expected section.key=value (or table.index.key=value for [[tables]])");
+    bad("expected section.key=value (or table.index.key=value for [[tables]], or name=[] to "
+        "remove every [[name]])");
   }
   toml::table value_doc;
   try {
@@ -1245,6 +1257,56 @@ void CaseReader::check_blocks_against_walls() const {
   }
 }
 
+// A probe behind a fixed wall, or a gauge line behind a fixed vertical wall, can never see water;
+// so can neither outside an explicit [domain]: both are input errors, not a series of zeros or
+// NaN. Moving walls are left out (a piston moving back uncovers the space behind its start).
+void CaseReader::check_probes_and_gauges() const {
+  const double tol = lattice_tolerance * config_.simulation.dx;
+  const std::size_t dim = static_cast<std::size_t>(config_.simulation.dimension);
+  const auto& d = config_.domain;
+  auto behind = [&](const WallSpec& w, const std::vector<double>& x, std::size_t n) {
+    double distance = 0.0;
+    for (std::size_t a = 0; a < n; ++a)
+      distance += (x[a] - w.point[a]) * w.normal[a];
+    return distance < -tol ? -distance : 0.0;
+  };
+  for (std::size_t i = 0; i < config_.probes.size(); ++i) {
+    const auto& pr = config_.probes[i];
+    const auto* t = table_of({"probe", static_cast<int>(i)});
+    for (const auto& w : config_.walls) {
+      if (w.motion.type != "fixed") continue;
+      if (const double depth = behind(w, pr.point, dim); depth > 0.0)
+        fail(t,
+             fmt::format("[[probe]] '{}': point {} is {:.3g} m behind wall '{}' (line {}), where "
+                         "no fluid can reach; put it on the side the wall's normal {} points to",
+                         pr.name, format_vector(pr.point), depth, w.name, w.line,
+                         format_vector(w.normal)));
+    }
+    for (std::size_t a = 0; a < d.min.size(); ++a)
+      if (pr.point[a] < d.min[a] - tol || pr.point[a] > d.max[a] + tol)
+        fail(t, fmt::format("[[probe]] '{}': point {} is outside the [domain] {} .. {}", pr.name,
+                            format_vector(pr.point), format_vector(d.min), format_vector(d.max)));
+  }
+  for (std::size_t i = 0; i < config_.gauges.size(); ++i) {
+    const auto& g = config_.gauges[i];
+    const auto* t = table_of({"gauge", static_cast<int>(i)});
+    for (const auto& w : config_.walls) {
+      // Only a vertical wall has the whole vertical line of the gauge on one side.
+      if (w.motion.type != "fixed" || std::abs(w.normal[dim - 1]) > 1e-12) continue;
+      if (const double depth = behind(w, g.position, dim - 1); depth > 0.0)
+        fail(t, fmt::format("[[gauge]] '{}': position {} is {:.3g} m behind wall '{}' (line {}), "
+                            "where no fluid can reach; put it on the side the wall's normal {} "
+                            "points to",
+                            g.name, format_vector(g.position), depth, w.name, w.line,
+                            format_vector(w.normal)));
+    }
+    for (std::size_t a = 0; a + 1 < d.min.size(); ++a)
+      if (g.position[a] < d.min[a] - tol || g.position[a] > d.max[a] + tol)
+        fail(t, fmt::format("[[gauge]] '{}': position {} is outside the [domain] {} .. {}", g.name,
+                            format_vector(g.position), format_vector(d.min), format_vector(d.max)));
+  }
+}
+
 void CaseReader::check_blocks_overlap() const {
   const double dx = config_.simulation.dx;
   for (std::size_t i = 0; i < config_.fluids.size(); ++i) {
@@ -1330,6 +1392,7 @@ CaseConfig CaseReader::read(std::string_view text) {
   fill_output();
   check_probes();
   check_blocks_against_walls();
+  check_probes_and_gauges();
   check_blocks_overlap();
   fill_and_check_solids();
   if (dim_ == 2) {

@@ -23,6 +23,12 @@ using case_detail::nearest_to_plane;
 using case_detail::velocity_scales;
 using case_detail::VelocityScales;
 
+namespace {
+/// Beyond these a case is warned of (docs/running.md, "Case warnings"): 1e9 steps are days of a
+/// small 2D run; 100 000 snapshots, 1e8 rows of a series.
+constexpr double kStepsWarning = 1e9, kSnapshotsWarning = 1e5, kRowsWarning = 1e8;
+} // namespace
+
 std::vector<std::string> case_warnings(const CaseConfig& c) {
   std::vector<std::string> out;
   const double dx = c.simulation.dx;
@@ -71,6 +77,36 @@ std::vector<std::string> case_warnings(const CaseConfig& c) {
           v.gravity_wave >= v.initial_speed ? "sqrt(g H)" : "the initial speed",
           100.0 * std::pow(advised / 10.0 / *c.simulation.c0, 2)));
     }
+  }
+  // Durations and output counts beyond what a run can do (docs/running.md, "Case warnings"): the
+  // time step is at most cfl eps / c0 (the acoustic bound, integrate/time_step.hpp), so t_end
+  // needs at least t_end c0 / (cfl eps) steps; every output interval writes a file or a row.
+  if (!c.fluids.empty()) {
+    const VelocityScales v = velocity_scales(c);
+    const double c0 =
+        c.simulation.c0 ? *c.simulation.c0
+                        : c.simulation.c0_factor * std::max(v.gravity_wave, v.initial_speed / 10.0);
+    const double eps = c.simulation.eps_over_dx * dx;
+    const double t_end = c.simulation.t_end;
+    const double steps = c0 > 0.0 ? t_end * c0 / (c.simulation.cfl * eps) : 0.0;
+    if (steps > kStepsWarning)
+      out.push_back(fmt::format(
+          "{}: [simulation] t_end = {:.4g} s needs at least {:.3g} time steps (dt <= cfl eps / "
+          "c0 = {:.3g} s): far beyond what a run does in days (is t_end in seconds?)",
+          c.source, t_end, steps, c.simulation.cfl * eps / c0));
+    const double interval = c.output.interval > 0.0 ? c.output.interval : t_end / 20.0;
+    const double snapshots = std::floor(t_end / interval + 1e-9) + 1.0;
+    if (snapshots > kSnapshotsWarning)
+      out.push_back(fmt::format("{}: [output] interval = {:.4g} s writes {:.0f} particle snapshots "
+                                "over t_end = {:.4g} s, one file each: raise output.interval",
+                                c.source, interval, snapshots, t_end));
+    const double probe = c.output.probe_interval > 0.0 ? c.output.probe_interval : interval / 10.0;
+    const double rows = std::floor(t_end / probe + 1e-9) + 1.0;
+    if (!c.probes.empty() && rows > kRowsWarning)
+      out.push_back(fmt::format("{}: [output] probe_interval = {:.4g} s writes {:.3g} rows of "
+                                "probes.csv, kept in memory and rewritten at every snapshot: "
+                                "raise output.probe_interval",
+                                c.source, probe, rows));
   }
   // A probe filter whose window holds fewer than 2 samples averages nothing (probe_filter.hpp).
   for (std::size_t i = 0; i < c.probes.size(); ++i) {
