@@ -521,14 +521,16 @@ private:
   /// A row of diagnostics.csv for the health monitor (probes/run_health.hpp), which holds the
   /// energy check of the whole series (the rows restored from a checkpoint included).
   void follow_health(const std::vector<double>& v) {
+    if (health_columns_.empty()) // found once: the columns of the series never change
+      for (const char* name : {"time", "step", "max_density_error", "kinetic", "potential",
+                               "elastic", "wall_work", "damping_removed", "scheme_change"})
+        health_columns_.push_back(diag_column(name));
+    const auto at = [&](std::size_t k) { return v[health_columns_[k]]; };
     RunHealthMonitor::Row r;
-    r.time = v[diag_column("time")];
-    r.step = v[diag_column("step")];
-    r.max_density_error = v[diag_column("max_density_error")];
-    r.energy = {v[diag_column("time")],         v[diag_column("kinetic")],
-                v[diag_column("potential")],    v[diag_column("elastic")],
-                v[diag_column("wall_work")],    v[diag_column("damping_removed")],
-                v[diag_column("scheme_change")]};
+    r.time = at(0);
+    r.step = at(1);
+    r.max_density_error = at(2);
+    r.energy = {at(0), at(3), at(4), at(5), at(6), at(7), at(8)};
     health_.add(r, particles_start_);
   }
   void follow_restored_health() {
@@ -1262,6 +1264,7 @@ private:
   double last_snapshot_time_ = -1.0;
   std::uint64_t particles_start_ = 0; ///< fluid particles at the start (or the restart), global
   RunHealthMonitor health_;           ///< follows diagnostics.csv (the root's)
+  std::vector<std::size_t> health_columns_; ///< the columns follow_health reads
 };
 
 } // namespace

@@ -146,17 +146,24 @@ public:
     std::array<double, 2> shift_energy{};  ///< energy the shift moved since t = 0 (shift_energy())
   };
   History history() const {
-    return {t_,
-            dt_,
-            step_,
-            pairs_,
-            rhs_evals_,
-            crossings_,
-            max_ghosts_,
-            crossing_stats_,
-            safeguard_impulse_,
-            safeguard_work_,
-            shift_energy_};
+    History h;
+    history_into(h);
+    return h;
+  }
+  /// The same, assigned into h in place: no allocation once h's vectors have their size (the
+  /// start of every step).
+  void history_into(History& h) const {
+    h.time = t_;
+    h.dt = dt_;
+    h.steps = step_;
+    h.pair_interactions = pairs_;
+    h.rhs_evaluations = rhs_evals_;
+    h.wall_crossings = crossings_;
+    h.max_ghosts = max_ghosts_;
+    h.crossing_stats = crossing_stats_;
+    h.safeguard_impulse = safeguard_impulse_;
+    h.safeguard_work = safeguard_work_;
+    h.shift_energy = shift_energy_;
   }
   /// Restores a checkpointed state. The particles keep their stored order: the cell order of the
   /// sums, hence every bit of the continuation, depends on it. On several processes (a domain
@@ -261,7 +268,7 @@ public:
 
   /// Advances one time step, never beyond t_stop. Returns the dt used.
   double step(double t_stop, const ViewHook& on_initial_view = {}) {
-    save_step_start();
+    history_into(step_start_); // for return_to_step_start
     const std::uint64_t pairs_before = pairs_;
     compute_rates(t_);
     if (stage_observer_) stage_observer_(0, view_);
@@ -515,23 +522,6 @@ private:
     shift_energy_ = h.shift_energy;
   }
 
-  /// The history at the start of the step (return_to_step_start), assigned in place: no
-  /// allocation once the walls' vectors have their size.
-  void save_step_start() {
-    History& h = step_start_;
-    h.time = t_;
-    h.dt = dt_;
-    h.steps = step_;
-    h.pair_interactions = pairs_;
-    h.rhs_evaluations = rhs_evals_;
-    h.wall_crossings = crossings_;
-    h.max_ghosts = max_ghosts_;
-    h.crossing_stats = crossing_stats_;
-    h.safeguard_impulse = safeguard_impulse_;
-    h.safeguard_work = safeguard_work_;
-    h.shift_energy = shift_energy_;
-  }
-
   std::string describe(std::size_t i, const char* what) const {
     std::string pos, vel;
     for (int k = 0; k < D; ++k) {
@@ -566,7 +556,7 @@ private:
   std::vector<Vec<D>> safeguard_impulse_, stage_kick_;
   double safeguard_work_ = 0.0, forcing_power_ = 0.0, rates_time_ = 0.0;
   std::array<double, 2> shift_energy_{};
-  History step_start_; ///< the history at the start of the current step (save_step_start)
+  History step_start_; ///< the history at the start of the current step
 
   /// Adds the energy of the step's shifts (shift_energy()), after they were applied: a serial
   /// sum over this process's particles in their order, then (parallel) over the processes, so
