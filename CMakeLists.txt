@@ -303,6 +303,16 @@ if(HOULE_BUILD_TESTS)
       --set scheme.shifting=2 --set "scheme.shifting_surface=\"tangential\"")
     # 3D: checkpointed on 2 processes, continued on 3, on 1 and on 2 (coarse: 1000 particles).
     houle_mpi_restart_test(restart cases/dam_break_3d --set simulation.dx=0.02 --pairs 2:3 2:1 2:2)
+    # The kick-drift-kick integrator runs on one process so far: on two, a case error (exit 2)
+    # naming the key and the integrators that run there, and nothing written.
+    add_test(NAME mpi.kdk_refused
+      COMMAND ${MPIEXEC_EXECUTABLE} -np 2 $<TARGET_FILE:houle> run
+        ${CMAKE_SOURCE_DIR}/cases/dam_break_2d.toml --out ${CMAKE_BINARY_DIR}/mpi-kdk-refused
+        --set "simulation.integrator=\"kdk\"" --set simulation.t_end=0.001)
+    set_tests_properties(mpi.kdk_refused PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
+      LABELS "interface;mpi"
+      PASS_REGULAR_EXPRESSION "integrator = \"kdk\" runs on one process so far.*valid integrators are \"rk3\" and \"rk2\""
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
     # The quick wave-flume validation on 2 processes (about 13 000 steps): its table against that
     # of the serial validation.wave_flume_quick (the fixture), every figure to 5e-3 relative.
     set_tests_properties(validation.wave_flume_quick PROPERTIES FIXTURES_SETUP wave_flume_quick)

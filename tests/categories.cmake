@@ -24,7 +24,7 @@ set(houle_test_categories
   "^(Kernel|SolidTest|SphOperatorsTest|TaitEosTest|Wave(Dispersion|Piston|Stokes|Analysis|Flume)|Solitary|Piston|SmoothRamp|TimeSeriesMotion\\.(Passes|Interpolates))" theory
   "^(HydrostaticTank|StandingWave|DamBreak|WallGap|Foreshore|ShakenTank|ReflectionAnalysis|FlumeAnalysis|RusanovTest|FluxReconstructionTest|DeltaSphTest|RiemannTest|ParticleShiftTest|WallParticlesTest|GhostTest|GhostWallMotionTest|DampingZone|WallForce|SurfaceGauge(Test)?|TimeStep(Test)?|IntegratorOrder(Test)?)[./]" theory
   # Interface.
-  "^(RunHealth|MemoryEstimate|WallMesh|CaseFile|CaseFileRegressions|CheckpointFile|CheckpointStore|Crc32|Cli|CliRestart|CliRunFolder|CliSolitary|CsvSeries|DampingKeys|WaveMakerKeys|TimeSeriesMotion|Pvtu|PvdReader|PvdSeries|VtuReader|VtuWriter|ColourMap|RenderFrame|RenderSeries|RenderCli|WallLines|SnapshotSchedule)[./]" interface
+  "^(RunHealth|MemoryEstimate|WallMesh|CaseFile|CaseFileRegressions|CheckpointFile|CheckpointStore|Crc32|Cli|CliRestart|CliRunFolder|CliSolitary|CsvSeries|DampingKeys|WaveMakerKeys|TimeSeriesMotion|Pvtu|PvdReader|PvdSeries|VtuReader|VtuWriter|ColourMap|RenderFrame|RenderSeries|RenderCli|WallLines|SnapshotSchedule|SampleSchedule)[./]" interface
   # Parameterised suites: INSTANTIATE_TEST_SUITE_P(prefix, Suite, ...) names them prefix/Suite.
   "^Cli/ShippedCase\\." interface
   "^SolitaryAmplitudes/SolitaryGoring\\." theory)

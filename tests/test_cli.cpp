@@ -70,7 +70,8 @@ TEST_P(ShippedCase, RunsAFewStepsAndWritesItsOutputs) {
     EXPECT_EQ(v.n, fluid) << series[k].file;
     EXPECT_NEAR(v.time, series[k].time, 1e-12) << series[k].file;
   }
-  // diagnostics.csv: the time column (1st) rises from 0 to t_end; one row per step at most.
+  // diagnostics.csv: the time column (1st) rises from 0 to t_end at the instants k x interval
+  // (interpolated between steps' ends: there may be more rows than steps).
   std::istringstream diag(read(out / "diagnostics.csv"));
   std::string line;
   std::getline(diag, line);
@@ -81,9 +82,10 @@ TEST_P(ShippedCase, RunsAFewStepsAndWritesItsOutputs) {
   ASSERT_GE(times.size(), 2U);
   EXPECT_EQ(times.front(), 0.0);
   EXPECT_NEAR(times.back(), 0.004, 1e-12);
+  const double interval = times[1] - times[0];
+  EXPECT_GT(interval, 0.0);
   for (std::size_t k = 1; k < times.size(); ++k)
-    EXPECT_GT(times[k], times[k - 1]) << k;
-  EXPECT_LE(times.size(), j["steps"].get<std::size_t>() + 1);
+    EXPECT_NEAR(times[k], static_cast<double>(k) * interval, 1e-12) << k;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, ShippedCase,

@@ -1,6 +1,7 @@
 // Observed order of accuracy of the SSP Runge-Kutta schemes (src/integrate/ssp_runge_kutta.hpp)
-// as Solver::step applies them, with a fixed dt (simulation.dt_max below the adaptive step:
-// every step is checked to be dt_max) halved three times:
+// and of the kick-drift-kick (src/integrate/kick_drift_kick.hpp) as Solver::step applies them, with
+// a fixed dt (simulation.dt_max below the adaptive step: every step is checked to be dt_max) halved
+// three times:
 //  - a particle in a known acceleration field, a forced oscillator
 //    x'' = -omega^2 (x - x_c) + A cos(Omega t) in every component (2D and 3D), against its exact
 //    solution; the time dependence checks the stages' times t^n + c_s dt as well as their
@@ -119,13 +120,15 @@ TYPED_TEST_SUITE(IntegratorOrderTest, Dimensions, DimensionNames);
 // T = 1 s (1 to 1.6 periods of the components), 40, 80, 160 and 320 steps.
 TYPED_TEST(IntegratorOrderTest, ForcedOscillatorConvergesAtTheNominalOrder) {
   constexpr int D = TypeParam::value;
-  for (const auto& [integrator, nominal] : {std::pair{"rk2", 2.0}, std::pair{"rk3", 3.0}}) {
+  for (const auto& [integrator, nominal] :
+       {std::pair{"rk2", 2.0}, std::pair{"rk3", 3.0}, std::pair{"kdk", 2.0}}) {
     std::vector<double> e;
     for (int n : {40, 80, 160, 320})
       e.push_back(oscillator_error<D>(integrator, n, 1.0));
     print_orders((std::to_string(D) + "D oscillator, " + integrator).c_str(), e);
     // Measured: RK2 2.015 2.008 2.004 (2D), 2.021 2.004 2.003 (3D); RK3 3.007 3.007 3.004 (2D),
-    // 3.014 3.007 3.004 (3D). Allowed: within 0.05 of the nominal order.
+    // 3.014 3.007 3.004 (3D); KDK 2.007 2.002 2.000 (2D), 2.002 2.003 2.001 (3D). Allowed:
+    // within 0.05 of the nominal order.
     for (double p : orders(e))
       EXPECT_NEAR(p, nominal, 0.05) << integrator;
   }
@@ -165,7 +168,8 @@ TEST(IntegratorOrder, StandingWaveConvergesAtTheNominalOrder) {
   const double dt = 5e-4, t_end = 0.05;
   const int n = static_cast<int>(std::lround(t_end / dt));
   const std::vector<Vec<2>> ref = standing_wave_positions("rk3", dt / 32, 32 * n);
-  for (const auto& [integrator, nominal] : {std::pair{"rk2", 2.0}, std::pair{"rk3", 3.0}}) {
+  for (const auto& [integrator, nominal] :
+       {std::pair{"rk2", 2.0}, std::pair{"rk3", 3.0}, std::pair{"kdk", 2.0}}) {
     std::vector<double> e;
     for (int h = 1; h <= 8; h *= 2) {
       const std::vector<Vec<2>> x = standing_wave_positions(integrator, dt / h, n * h);
@@ -175,12 +179,13 @@ TEST(IntegratorOrder, StandingWaveConvergesAtTheNominalOrder) {
       e.push_back(err);
     }
     print_orders((std::string("2D standing wave, ") + integrator).c_str(), e);
-    // Measured: RK2 1.991 1.989 1.994, RK3 3.065 3.032 2.987 (errors 1.8e-8 to 2.9e-10 m and
-    // 1.4e-9 to 2.6e-12 m). Allowed: within 0.15 of the nominal order. (Without the density
-    // flux: RK2 2.088 1.989 1.983, RK3 3.022 3.020 3.031. With it, from dt = 2.5e-4 s, RK3 gives
-    // 3.02 2.90 2.40: below errors of 1e-12 m another non-smooth term shows, most likely the
-    // kink of c_ij = max(c_i, c_j). With a = 1 cm pairs reach the cut-off again and RK3 falls to
-    // 1.6 0.86 0.82.)
+    // Measured: RK2 1.991 1.989 1.994, RK3 3.065 3.032 2.987, KDK 1.965 2.013 2.014 (errors
+    // 1.8e-8 to 2.9e-10 m, 1.4e-9 to 2.6e-12 m, 4.5e-8 to 7.0e-10 m; KDK evaluated at u^{n+1/2}
+    // instead of the predicted u* was first order here). Allowed: within 0.15 of the nominal order.
+    // (Without the density flux: RK2 2.088 1.989 1.983, RK3 3.022 3.020 3.031. With it, from dt
+    // = 2.5e-4 s, RK3 gives 3.02 2.90 2.40: below errors of 1e-12 m another non-smooth term shows,
+    // most likely the kink of c_ij = max(c_i, c_j). With a = 1 cm pairs reach the cut-off again and
+    // RK3 falls to 1.6 0.86 0.82.)
     for (double p : orders(e))
       EXPECT_NEAR(p, nominal, 0.15) << integrator;
   }

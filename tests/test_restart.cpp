@@ -105,6 +105,26 @@ TEST(Restart, DamBreakContinuesBitForBit) {
   check_bitwise_restart(c, 23);
 }
 
+// The kick-drift-kick integrator carries its rates and their evaluation state from step to step
+// (Solver::Carried): the checkpoint holds them, permuted with the particles at every reordering
+// (steps 10 and 20 before the stop at 23), so the continuation is the whole run to the bit, its
+// probes and wall forces at the restart instant included.
+TEST(Restart, KickDriftKickContinuesBitForBit) {
+  const CaseConfig c = test::shipped_case(
+      "dam_break_2d.toml",
+      {"simulation.dx=0.03", "simulation.t_end=0.015", "output.interval=0.005",
+       "output.probe_interval=0.00025", "output.diagnostics_interval=0.0001",
+       "probe.3.point=[0.0, 0.1]", "simulation.integrator=\"kdk\"", "output.forces=true"});
+  check_bitwise_restart(c, 23);
+  // A moving paddle and a damping zone: the walls' work and the damping's removal at the restart
+  // instant come from the carried rates' time and forcing power.
+  const CaseConfig flume = test::shipped_case(
+      "wave_flume_2d.toml", {"simulation.dx=0.05", "simulation.t_end=0.06", "output.interval=0.02",
+                             "output.gauge_interval=0.005", "output.diagnostics_interval=0.001",
+                             "simulation.integrator=\"kdk\""});
+  check_bitwise_restart(flume, 17);
+}
+
 TEST(Restart, WaveFlumeWithMovingPaddleContinuesBitForBit) {
   const CaseConfig c = test::shipped_case("wave_flume_2d.toml",
                                           {"simulation.dx=0.05", "simulation.t_end=0.06",

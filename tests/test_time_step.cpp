@@ -70,7 +70,7 @@ StepCheck check_steps(const CaseConfig& c, double eps, double c0, double cfl, do
     const double t0 = s.time();
     double u_max = 0.0, a_max = 0.0;
     // The state the step starts from: the particles at t0 and the first stage's rates.
-    auto at_start = [&](double, const NeighborView<D>&) {
+    auto at_start = [&](double, double, const NeighborView<D>&) {
       for (std::size_t i = 0; i < s.particles().size(); ++i) {
         u_max = std::max(u_max, norm(s.particles().vel[i]));
         a_max = std::max(a_max, norm(s.acceleration()[i]));

@@ -90,12 +90,15 @@ template <int D> std::pair<ParticleSet<D>, double> thrown_block() {
 // normal. Fixed wall particles push along the line of each pair, so a wall whose particles carry
 // different pressures along it takes a tangential part too; the identity holds all the same, the
 // wall force being the sum of the very pair forces of its particles.
-template <int D> void check_impulse_equals_momentum_change(WallModel model) {
+template <int D>
+void check_impulse_equals_momentum_change(WallModel model, const char* integrator = "rk3") {
   const double c0 = 20.0;
   const auto [p, x_w] = thrown_block<D>();
   const double box = D == 2 ? 1.0 : 0.3; // the domain: the wall particles cover it
-  Solver<D> solver(p, corner_walls<D>(x_w), Vec<D>::zero(), options<D>(c0, model),
-                   houle_test::filled<D>(-box), houle_test::filled<D>(box));
+  SolverOptions opt = options<D>(c0, model);
+  opt.integrator = integrator;
+  Solver<D> solver(p, corner_walls<D>(x_w), Vec<D>::zero(), opt, houle_test::filled<D>(-box),
+                   houle_test::filled<D>(box));
   WallForceMeter<D> meter(solver.walls().size(), solver.stages());
   solver.set_stage_observer([&](std::size_t s, const NeighborView<D>& v) {
     meter.observe(s, v, solver.ghosts(), solver.walls(), solver.kernel(), solver.gravity(),
@@ -132,6 +135,13 @@ template <int D> void check_impulse_equals_momentum_change(WallModel model) {
 
 TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChange) {
   check_impulse_equals_momentum_change<TypeParam::value>(WallModel::mirror);
+}
+
+// The kick-drift-kick integrator: the meter's trapezoid over the step's two ends
+// (integrate/kick_drift_kick.hpp) is the update's own weighting of the two accelerations.
+TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithKickDriftKick) {
+  check_impulse_equals_momentum_change<TypeParam::value>(WallModel::mirror, "kdk");
+  check_impulse_equals_momentum_change<TypeParam::value>(WallModel::particles, "kdk");
 }
 
 TYPED_TEST(WallForceTest, ImpulseEqualsMomentumChangeWithWallParticles) {

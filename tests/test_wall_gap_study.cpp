@@ -61,7 +61,7 @@ TEST(WallGap, DISABLED_Study) {
   double particle_steps = 0;
 
   while (s.time() < c.simulation.t_end) {
-    s.step(c.simulation.t_end, [&](double t, const NeighborView<2>& v) {
+    s.step(c.simulation.t_end, [&](double t, double, const NeighborView<2>& v) {
       const WallState<2> w = s.walls()[wall].at(t);
       for (std::size_t k = 0; k < v.size(); ++k) {
         if (v.is_ghost(k)) continue;

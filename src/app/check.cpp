@@ -1,11 +1,14 @@
 #include "app/check.hpp"
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <omp.h>
 
 #include "app/progress.hpp"
+#include "integrate/kick_drift_kick.hpp"
 #include "integrate/time_step.hpp"
 #include "parallel/communicator.hpp"
 #include "sim/case_setup.hpp"
@@ -15,15 +18,21 @@ namespace houle::app {
 
 namespace {
 
-/// The run time from the pair interactions of one right-hand side.
+/// A run's wall time over its steps' right-hand sides timed at t = 0 (estimate<D>).
+constexpr double kRunOverStages = 1.45;
+
+/// Right-hand sides a step of the case's integrator evaluates.
+double stages(const CaseConfig& c) {
+  return rhs_per_step(c.simulation.integrator);
+}
+
+/// The run time of a case too large to build, from the pair interactions of one right-hand side
+/// and a rate per thread: 6e7 pair interactions per second in 2D, 3.5e7 in 3D (a little below the
+/// rates of bench/dambreak_2d_large.toml and the 3D pair loop benchmark, docs/performance.md).
 void estimate_time(const CaseConfig& c, int dim, double pairs_per_step, CaseEstimate& e) {
-  // A rough cost model, pair interactions per second and thread for a whole stage: 69 M measured
-  // per CPU second on the 2D dam break of bench/dambreak_2d_large.toml, about 41 M in the 3D
-  // pair loop benchmark (docs/performance.md); a little below, for ghosts and the update.
-  const double stages = c.simulation.integrator == "rk3" ? 3.0 : 2.0;
   const double rate = dim == 2 ? 6e7 : 3.5e7;
   e.threads = omp_get_max_threads();
-  e.estimated_seconds = e.steps * stages * pairs_per_step / (rate * e.threads);
+  e.estimated_seconds = e.steps * stages(c) * pairs_per_step / (rate * e.threads);
 }
 
 /// A case too large to build for a check (CaseEstimate::kBuildLimit): the figures of its
@@ -76,6 +85,20 @@ template <int D> CaseEstimate estimate(const CaseConfig& c) {
   auto solver = make_solver<D>(c);
   const auto& o = solver.options();
   solver.compute_rates(0.0);
+  // The cost of a right-hand side measured on this machine and thread count: the median of
+  // three evaluations after the first (which allocates). A run's step costs more than its
+  // stages' right-hand sides at t = 0 (the update, the walls' checks, the outputs, the particles
+  // leaving the lattice's order, the steps shortening as the water speeds up): x 1.69 measured
+  // on cases/dam_break_2d.toml (1 thread) and x 1.25 on cases/dam_break_3d.toml to t = 0.1 s
+  // (2 threads); kRunOverStages is their middle (docs/running.md, "houle check").
+  std::array<double, 3> seconds{};
+  for (double& t : seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    solver.compute_rates(0.0);
+    t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+  std::sort(seconds.begin(), seconds.end());
+  const double rhs_seconds = seconds[1];
   double max_a = 0.0, max_u = 0.0;
   for (std::size_t i = 0; i < solver.particles().size(); ++i) {
     max_a = std::max(max_a, norm(solver.acceleration()[i]));
@@ -105,10 +128,12 @@ template <int D> CaseEstimate estimate(const CaseConfig& c) {
   e.initial_dt = std::min(adaptive_time_step(o.limits, o.eps, o.c0, max_u, max_a), o.dt_max);
   e.t_end = c.simulation.t_end;
   e.steps = std::ceil(e.t_end / e.initial_dt);
-  const double pairs_per_step = static_cast<double>(solver.pair_interactions());
+  const double pairs_per_step = static_cast<double>(solver.pair_interactions()) / 4.0;
   e.neighbours_per_particle =
       pairs_per_step / static_cast<double>(std::max<std::size_t>(1, e.fluid_particles));
-  estimate_time(c, D, pairs_per_step, e);
+  e.threads = omp_get_max_threads();
+  e.rhs_seconds = rhs_seconds;
+  e.estimated_seconds = e.steps * stages(c) * rhs_seconds * kRunOverStages;
   return e;
 }
 
@@ -144,9 +169,11 @@ std::string check_text(const CaseEstimate& e) {
   s += fmt::format("  neighbours per particle {:.1f}\n", e.neighbours_per_particle);
   s += fmt::format("  initial dt = {:.3e} s, about {:.0f} steps to t_end = {} s\n", e.initial_dt,
                    e.steps, e.t_end);
-  s += fmt::format("  estimated run time {} on {} thread{}\n",
-                   ProgressReporter::format_seconds(e.estimated_seconds), e.threads,
-                   e.threads == 1 ? "" : "s");
+  s += fmt::format(
+      "  estimated run time {} on {} thread{}{}\n",
+      ProgressReporter::format_seconds(e.estimated_seconds), e.threads, e.threads == 1 ? "" : "s",
+      e.rhs_seconds > 0 ? fmt::format(" ({:.3g} s a right-hand side, measured here)", e.rhs_seconds)
+                        : " (from a typical rate: the case is too large to build for a check)");
   const MemoryEstimate& m = e.memory;
   s += fmt::format("  memory about {}{}{}\n", format_bytes(m.run_bytes),
                    m.processes > 1 ? fmt::format(" per process ({} processes)", m.processes) : "",
@@ -188,6 +215,7 @@ nlohmann::json check_json(const CaseEstimate& e) {
           {"t_end", e.t_end},
           {"threads", e.threads},
           {"estimated_seconds", e.estimated_seconds},
+          {"rhs_seconds", e.rhs_seconds},
           {"wall_model", e.wall_model},
           {"boundaries", boundaries},
           {"warnings", e.warnings},

@@ -39,6 +39,7 @@ struct CaseEstimate {
   double t_end = 0.0;      ///< s
   int threads = 1;         ///< OpenMP threads of the estimate
   double estimated_seconds = 0.0;
+  double rhs_seconds = 0.0; ///< one right-hand side of the case timed here; 0 when not built
   std::vector<std::string> warnings; ///< case_warnings()
   MemoryEstimate memory;             ///< sim/memory_estimate.hpp
   std::optional<double> memory_available;

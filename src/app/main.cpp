@@ -179,6 +179,15 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitBadInput;
   }
+  if (world.size() > 1 && config.simulation.integrator == "kdk") {
+    if (world.is_root())
+      fmt::print(stderr,
+                 "error: {}: [simulation] integrator = \"kdk\" runs on one process so far (the "
+                 "rates it carries from step to step do not migrate between processes); on {} "
+                 "processes valid integrators are \"rk3\" and \"rk2\"\n",
+                 config.source, world.size());
+    return kExitBadInput;
+  }
   print_warnings(config);
 
   try {

@@ -89,7 +89,7 @@ struct SimulationSpec {
   double t_end = 0.0;             ///< s, required
   double cfl = 0.3;               ///< acoustic Courant number C_cfl (scheme.md 4)
   double force_factor = 0.25;     ///< C_f of the force criterion (scheme.md 4)
-  std::string integrator = "rk3"; ///< "rk3" (SSP Runge-Kutta 3) | "rk2" (SSP Runge-Kutta 2)
+  std::string integrator = "rk3"; ///< "rk3" | "rk2" (SSP Runge-Kutta) | "kdk" (kick-drift-kick)
   std::optional<double> dt_max;   ///< optional cap on the time step (s)
 };
 
@@ -138,6 +138,9 @@ struct OutputSpec {
   int checkpoint_keep = 3;                  ///< checkpoints kept in OUT_DIR/checkpoints, the newest
   bool forces = false;         ///< write forces.csv: wall forces, impulses, fluid momentum
   double force_interval = 0.0; ///< s between rows of forces.csv; 0 = like probe_interval
+  /// "interpolated": series rows between the steps' ends (probes/sample_schedule.hpp); "exact":
+  /// the steps land on every instant of every series
+  std::string sampling = "interpolated";
 };
 
 /// How a run on several processes shares the work (src/parallel/, docs/cluster.md); ignored on

@@ -235,8 +235,10 @@ std::vector<KeySpec> make_listed_keys() {
            .key = "integrator",
            .kind = KeyKind::Choice,
            .default_text = "\"rk3\"",
-           .description = "time integrator: SSP Runge-Kutta 3 (Shu-Osher) or SSP Runge-Kutta 2",
-           .choices = {"rk3", "rk2"}}),
+           .description = "time integrator: SSP Runge-Kutta 3 (Shu-Osher, 3 right-hand sides a "
+                          "step), SSP Runge-Kutta 2 (2), or the symplectic kick-drift-kick "
+                          "(velocity Verlet, 1; one process only so far; docs/scheme.md 4)",
+           .choices = {"rk3", "rk2", "kdk"}}),
       bind<&SimulationSpec::dt_max>({.section = "simulation",
                                      .key = "dt_max",
                                      .presence = Presence::Computed,
@@ -505,6 +507,19 @@ std::vector<KeySpec> make_listed_keys() {
            .units = "s",
            .description = "time between rows of forces.csv; 0 means the default",
            .range = non_negative("a time interval cannot be negative")}),
+      bind<&OutputSpec::sampling>(
+          {.section = "output",
+           .key = "sampling",
+           .kind = KeyKind::Choice,
+           .default_text = "\"interpolated\"",
+           .description = "how the rows of probes.csv, gauges.csv, diagnostics.csv and "
+                          "forces.csv are placed in time: \"interpolated\", linearly between the "
+                          "ends of the time step that contains the instant (the steps do not "
+                          "depend on the sampling rates; error at most dt^2 / 8 times the "
+                          "largest second derivative of the series), or \"exact\", every step "
+                          "shortened to end on the next instant (docs/running.md, \"Sampling "
+                          "between time steps\")",
+           .choices = {"interpolated", "exact"}}),
       // [[fluid]]
       bind<&FluidSpec::type>({.section = "fluid",
                               .key = "type",

@@ -76,9 +76,16 @@ MemoryEstimate estimate_memory(const CaseConfig& c, int processes) {
   const double n = static_cast<double>(e.fluid_particles);
   const double per_process =
       e.processes == 1 ? n : n / e.processes * (1.0 + MemoryEstimate::kHaloShare);
+  // The kick-drift-kick integrator's own arrays (sim/solver.hpp: the carried evaluation state,
+  // the half-step velocity and density, the step's starting rates; 88 B a particle in 2D, 120 in
+  // 3D) and its checkpoint records while one is written: measured +205 B a particle in 2D
+  // (bench/dambreak_2d_large.toml, 0.01 s, 2 threads: peaks 82.6 against 58.2 MiB with rk3),
+  // rounded up; 3D scaled from the array sizes (not measured).
+  const double kdk = c.simulation.integrator == "kdk" ? (two ? 210.0 : 290.0) : 0.0;
   e.run_bytes =
-      MemoryEstimate::kBaseBytes + per_process * (two ? MemoryEstimate::kBytesPerParticle2D
-                                                      : MemoryEstimate::kBytesPerParticle3D);
+      MemoryEstimate::kBaseBytes +
+      per_process *
+          ((two ? MemoryEstimate::kBytesPerParticle2D : MemoryEstimate::kBytesPerParticle3D) + kdk);
   const OutputSpec& o = c.output;
   const double t_end = c.simulation.t_end;
   const double interval = o.interval > 0.0 ? o.interval : t_end / 20.0;
@@ -86,8 +93,10 @@ MemoryEstimate estimate_memory(const CaseConfig& c, int processes) {
   const double whole = std::floor(t_end / interval + 1e-9);
   e.snapshots = static_cast<std::uint64_t>(whole) + 1 + (t_end > whole * interval * (1 + 1e-9));
   e.snapshot_bytes = n * snapshot_bytes_per_particle(o);
-  // A checkpoint: 52 B per particle in 2D, 68 in 3D (docs/running.md, "Checkpoint files").
-  e.checkpoint_bytes = n * (two ? 52.0 : 68.0);
+  // A checkpoint: 52 B per particle in 2D, 68 in 3D (docs/running.md, "Checkpoint files"), and
+  // the kick-drift-kick's carried rates and evaluation state, 7 doubles in 2D, 10 in 3D.
+  e.checkpoint_bytes =
+      n * ((two ? 52.0 : 68.0) + (c.simulation.integrator == "kdk" ? (two ? 56.0 : 80.0) : 0.0));
   const std::uint64_t written =
       o.checkpoint_interval > 0.0
           ? static_cast<std::uint64_t>(std::floor(t_end / o.checkpoint_interval)) + 1

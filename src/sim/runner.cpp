@@ -35,6 +35,7 @@
 #include "probes/pressure_probe.hpp"
 #include "probes/probe_filter.hpp"
 #include "probes/run_health.hpp"
+#include "probes/sample_schedule.hpp"
 #include "probes/surface_gauge.hpp"
 #include "probes/wall_force.hpp"
 #include "sim/case_fingerprint.hpp"
@@ -44,19 +45,6 @@
 namespace houle {
 
 namespace {
-
-/// A periodic event (output, sampling) at t = k * interval, k = 0, 1, 2, ...
-struct Schedule {
-  double interval;
-  std::uint64_t next = 0; ///< index of the next instant due
-  /// The instant k x interval, as the decimal it stands for: the product rounded to 15
-  /// significant digits (k x 0.001 is 0.23900000000000002 at k = 239; the series print 0.239).
-  double next_time() const {
-    const double t = static_cast<double>(next) * interval;
-    return std::strtod(fmt::format("{:.15g}", t).c_str(), nullptr);
-  }
-  bool due(double t) const { return t >= next_time() - 1e-9 * interval; }
-};
 
 /// CPU seconds of this process so far, all its threads (getrusage).
 double process_cpu_seconds() {
@@ -102,16 +90,24 @@ public:
   CaseRun(const CaseConfig& c, const RunOptions& opt)
       : c_(c), opt_(opt), solver_(make_solver<D>(c)),
         field_(c.output.interval > 0 ? c.output.interval : c.simulation.t_end / 20.0),
-        probe_(c.output.probe_interval > 0 ? c.output.probe_interval : field_.interval / 10.0),
-        gauge_(c.output.gauge_interval > 0 ? c.output.gauge_interval : probe_.interval),
-        diag_(c.output.diagnostics_interval > 0 ? c.output.diagnostics_interval : probe_.interval),
+        probe_(c.output.probe_interval > 0 ? c.output.probe_interval : field_.interval / 10.0,
+               parse_sampling(c.output.sampling)),
+        gauge_(c.output.gauge_interval > 0 ? c.output.gauge_interval : probe_.schedule().interval,
+               probe_.mode()),
+        diag_(c.output.diagnostics_interval > 0 ? c.output.diagnostics_interval
+                                                : probe_.schedule().interval,
+              probe_.mode()),
         checkpoint_{c.output.checkpoint_interval, 1},
-        force_(c.output.force_interval > 0 ? c.output.force_interval : probe_.interval) {
+        force_(c.output.force_interval > 0 ? c.output.force_interval : probe_.schedule().interval,
+               probe_.mode()) {
     CaseConfig resolved = c;
     resolved.output.interval = field_.interval;
-    resolved.output.probe_interval = probe_.interval;
-    resolved.output.gauge_interval = gauge_.interval;
-    resolved.output.diagnostics_interval = diag_.interval;
+    resolved.output.probe_interval = probe_.schedule().interval;
+    resolved.output.gauge_interval = gauge_.schedule().interval;
+    resolved.output.diagnostics_interval = diag_.schedule().interval;
+    // A diagnostics row between two steps' ends: the step count and the step's length are those
+    // of the step that ends later (the columns step and dt).
+    diag_.hold_from_later_end({0, 1});
     case_text_ = restart_case_text(resolved);
     // The output folder and a restart checkpoint are read and checked before anything is
     // written: a refused folder or checkpoint leaves the output folder as it was.
@@ -198,7 +194,9 @@ public:
     const double cpu_start = process_cpu_seconds();
     last_checkpoint_wall_ = start_;
     const double t_end = c_.simulation.t_end;
-    auto sample = [this](double t, const NeighborView<D>& v) { sample_series(t, v); };
+    auto sample = [this](double t, double dt, const NeighborView<D>& v) {
+      sample_series(t, dt, v);
+    };
     bool interrupted = false;
     try {
       // The initial state: t = 0 is the first instant of the schedule (a restart has written
@@ -210,15 +208,20 @@ public:
           interrupted = true;
           break;
         }
-        // The step lands on the next instant of every schedule that is ahead of the clock. A
-        // schedule whose interval is shorter than the step falls behind (it samples at every step
-        // instead) and must not hold the others back: its instant, already past, would otherwise
-        // make t_stop the current time and the step run unbounded past the next snapshot.
+        // The step lands on the next snapshot and, with exact sampling, on the next instant of
+        // every series (interpolated series are sampled between the steps' ends instead, so the
+        // steps do not depend on their rates). A schedule whose interval is shorter than the step
+        // falls behind (it samples at every step instead) and must not hold the others back: its
+        // instant, already past, would otherwise make t_stop the current time and the step run
+        // unbounded past the next snapshot.
         const auto upcoming = [&](const Schedule& s) {
           return s.due(solver_.time()) ? t_end : s.next_time();
         };
-        const double t_stop = std::min({t_end, upcoming(field_), upcoming(probe_), upcoming(gauge_),
-                                        upcoming(diag_), force_meter_ ? upcoming(force_) : t_end});
+        const auto landing = [&](const SeriesSampler& s) {
+          return s.mode() == Sampling::exact ? upcoming(s.schedule()) : t_end;
+        };
+        const double t_stop = std::min({t_end, upcoming(field_), landing(probe_), landing(gauge_),
+                                        landing(diag_), force_meter_ ? landing(force_) : t_end});
         // A zero-length step would loop forever; due events are handled before stepping.
         solver_.step(t_stop > solver_.time() ? t_stop : t_end, sample);
         if (force_meter_) force_meter_->end_step(solver_.last_dt());
@@ -229,8 +232,8 @@ public:
       }
       if (!interrupted) {
         // Final state: sample what is due at t_end, write the last snapshot.
-        const NeighborView<D>& v = solver_.build_view(solver_.time());
-        sample_series(solver_.time(), v);
+        const NeighborView<D>& v = solver_.start_view();
+        sample_series(solver_.time(), 0.0, v);
         if (!(last_snapshot_time_ >= solver_.time())) write_snapshot();
       }
     } catch (const BlowUp& b) {
@@ -336,33 +339,41 @@ private:
     opt_.on_progress(p);
   }
 
-  /// Samples every series due at time t from the neighbour view of the state at t.
-  void sample_series(double t, const NeighborView<D>& v) {
+  /// Samples every series that needs its values at time t, the start of a step of length dt
+  /// (0 at the end of the run and before a checkpoint), from the neighbour view of the state at
+  /// t: rows at the instants reached (probes/sample_schedule.hpp).
+  void sample_series(double t, double dt, const NeighborView<D>& v) {
     // parallel: every process takes part in the global values, the root writes them.
-    if (probe_.due(t)) {
+    if (probe_.needs(t, dt)) {
+      std::vector<double> values;
       if (!probe_points_.empty()) {
         const std::vector<double> at_points = parallel::probe_values(solver_, v, probe_points_);
-        std::vector<double> row{t};
+        for (const auto& probe : probes_)
+          values.push_back(probe_reading(probe, at_points));
+      }
+      probe_.take(t, dt, std::move(values), [&](double tk, const std::vector<double>& p) {
+        if (p.empty()) return;
+        std::vector<double> row{tk};
         for (std::size_t k = 0; k < probes_.size(); ++k) {
-          const double p = probe_reading(probes_[k], at_points);
-          row.push_back(p);
-          if (probes_[k].filter) row.push_back(probes_[k].filter->add(t, p));
+          row.push_back(p[k]);
+          if (probes_[k].filter) row.push_back(probes_[k].filter->add(tk, p[k]));
         }
         if (probes_csv_) probes_csv_->append(row);
-      }
-      ++probe_.next;
+      });
     }
-    if (gauge_.due(t)) {
-      if (!gauge_positions_.empty()) {
-        std::vector<double> row{t};
-        for (double z : parallel::gauge_values(solver_, v, gauge_positions_, c_.simulation.dx,
-                                               z_lo_, z_hi_, t, gauge_view_))
-          row.push_back(z);
+    if (gauge_.needs(t, dt)) {
+      std::vector<double> values;
+      if (!gauge_positions_.empty())
+        values = parallel::gauge_values(solver_, v, gauge_positions_, c_.simulation.dx, z_lo_,
+                                        z_hi_, t, gauge_view_);
+      gauge_.take(t, dt, std::move(values), [&](double tk, const std::vector<double>& z) {
+        if (z.empty()) return;
+        std::vector<double> row{tk};
+        row.insert(row.end(), z.begin(), z.end());
         if (gauges_csv_) gauges_csv_->append(row);
-      }
-      ++gauge_.next;
+      });
     }
-    if (diag_.due(t)) {
+    if (diag_.needs(t, dt)) {
       const Diagnostics d = parallel::global_diagnostics(solver_);
       const double crossings =
           static_cast<double>(parallel::Communicator::world().sum(solver_.wall_crossings()));
@@ -372,34 +383,60 @@ private:
       const double work = (energy_meter_ ? energy_meter_->wall_work() : 0.0) + safeguard;
       const double damped = energy_meter_ ? energy_meter_->damping_removed() : 0.0;
       const std::array<double, 2>& shifted = solver_.shift_energy(); // global already
-      if (diag_csv_) {
-        const std::vector<double> row{t,
-                                      static_cast<double>(solver_.step_count()),
-                                      solver_.last_dt(),
-                                      d.kinetic,
-                                      d.potential,
-                                      d.elastic,
-                                      d.total(),
-                                      d.mass,
-                                      d.max_density_error,
-                                      d.max_speed,
-                                      crossings,
-                                      change,
-                                      work,
-                                      safeguard,
-                                      damped,
-                                      change - work + damped,
-                                      shifted[0],
-                                      shifted[1]};
+      std::vector<double> values{static_cast<double>(solver_.step_count()),
+                                 solver_.last_dt(),
+                                 d.kinetic,
+                                 d.potential,
+                                 d.elastic,
+                                 d.total(),
+                                 d.mass,
+                                 d.max_density_error,
+                                 d.max_speed,
+                                 crossings,
+                                 change,
+                                 work,
+                                 safeguard,
+                                 damped,
+                                 change - work + damped,
+                                 shifted[0],
+                                 shifted[1]};
+      diag_.take(t, dt, std::move(values), [&](double tk, const std::vector<double>& d_row) {
+        if (!diag_csv_) return;
+        std::vector<double> row{tk};
+        row.insert(row.end(), d_row.begin(), d_row.end());
+        // The sums and differences of an interpolated row made again from its interpolated
+        // parts, so that they hold to the bit as in a row at a step's end (row[0] is the time).
+        row[6] = row[3] + row[4] + row[5];     // total = kinetic + potential + elastic
+        row[11] = row[6] - energy0_;           // energy_change
+        row[15] = row[11] - row[12] + row[14]; // scheme_change = change - work + damped
         diag_csv_->append(row);
         follow_health(row);
-      }
-      ++diag_.next;
+      });
     }
-    if (force_.due(t)) {
-      if (force_meter_) sample_wall_forces(t, v);
-      ++force_.next;
+    if (force_meter_ && force_.needs(t, dt)) {
+      force_.take(t, dt, wall_force_values(v), [&](double tk, const std::vector<double>& f) {
+        std::vector<double> row{tk};
+        row.insert(row.end(), f.begin(), f.end());
+        if (forces_csv_) forces_csv_->append(row);
+      });
     }
+  }
+
+  /// Before a checkpoint: the rows between the held values of a step's start and the state now
+  /// (a continuation from the checkpoint starts with nothing held). After a blow-up the state is
+  /// back at the held values' time and nothing lies between.
+  void sample_pending() {
+    bool between = false;
+    for (SeriesSampler* s : {&probe_, &gauge_, &diag_, &force_}) {
+      if (!s->pending()) continue;
+      if (s->held_time() < solver_.time())
+        between = true;
+      else
+        s->drop_pending();
+    }
+    if (!between) return;
+    const NeighborView<D>& v = solver_.start_view();
+    sample_series(solver_.time(), 0.0, v);
   }
 
   /// A probe of the case: its sample points (one for a point probe, the sensing area's otherwise:
@@ -461,7 +498,7 @@ private:
   }
 
   /// The wall force meter of this process's particles (every process: in parallel each one
-  /// integrates the forces on its own particles, sample_wall_forces sums them).
+  /// integrates the forces on its own particles, wall_force_values sums them).
   void start_force_meter() {
     force_meter_.emplace(solver_.walls().size(), solver_.stages());
     if (!restart_impulse_.empty()) {
@@ -577,14 +614,15 @@ private:
     return e;
   }
 
-  void sample_wall_forces(double t, const NeighborView<D>& v) {
+  /// The values of a forces.csv row (after its time) for the state of the view.
+  std::vector<double> wall_force_values(const NeighborView<D>& v) {
     wall_forces(v, solver_.ghosts(), solver_.walls(), solver_.kernel(), solver_.gravity(),
                 solver_.fluid_rates_options(), force_now_);
     // parallel: the forces on every process's particles (the ghosts of its halo particles act on
     // them: slab_domain.hpp), summed; the impulses are global already.
     const auto& comm = parallel::Communicator::world();
     parallel::sum_over_processes(comm, force_now_);
-    std::vector<double> row{t};
+    std::vector<double> row;
     for (const auto& f : force_now_)
       for (int k = 0; k < D; ++k)
         row.push_back(f[k]);
@@ -604,7 +642,7 @@ private:
     parallel::sum_over_processes(comm, momentum);
     for (int k = 0; k < D; ++k)
       row.push_back(momentum[0][k]);
-    if (forces_csv_) forces_csv_->append(row);
+    return row;
   }
 
   /// The fields of a snapshot (output.fields) of the particles now.
@@ -746,6 +784,7 @@ private:
   }
 
   void write_checkpoint() {
+    sample_pending();
     flush_series(); // the series on disk then hold exactly the checkpoint's rows
     if (!opt_.checkpoints) return;
     // parallel: every process gives its particles and counters, the root writes the one file
@@ -762,10 +801,10 @@ private:
     w.put("case.crc32", std::uint64_t{crc32(case_text_)});
     save_solver<D>(w, solver_, particles, history);
     w.put("run.next_snapshot", field_.next);
-    w.put("run.next_probe", probe_.next);
-    w.put("run.next_gauge", gauge_.next);
-    w.put("run.next_diagnostics", diag_.next);
-    w.put("run.next_force", force_.next);
+    w.put("run.next_probe", probe_.schedule().next);
+    w.put("run.next_gauge", gauge_.schedule().next);
+    w.put("run.next_diagnostics", diag_.schedule().next);
+    w.put("run.next_force", force_.schedule().next);
     if (force_meter_) {
       std::vector<double> flat; // global: the same on every process
       for (const auto& f : force_meter_->impulse())
@@ -1061,10 +1100,10 @@ private:
     restart_pvd_files_ = r.text("pvd.files");
     restore_solver<D>(r, solver_);
     field_.next = next[0];
-    probe_.next = next[1];
-    gauge_.next = next[2];
-    diag_.next = next[3];
-    force_.next = r.u64_scalar("run.next_force");
+    probe_.schedule().next = next[1];
+    gauge_.schedule().next = next[2];
+    diag_.schedule().next = next[3];
+    force_.schedule().next = r.u64_scalar("run.next_force");
     if (c_.output.forces) restart_impulse_ = r.f64("run.wall_impulse");
     energy0_ = energy[0];
     restart_energy_ = {energy[1], energy[2]};
@@ -1217,7 +1256,10 @@ private:
   const CaseConfig& c_;
   const RunOptions& opt_;
   Solver<D> solver_;
-  Schedule field_, probe_, gauge_, diag_, checkpoint_, force_;
+  Schedule field_;
+  SeriesSampler probe_, gauge_, diag_; ///< probes.csv, gauges.csv, diagnostics.csv
+  Schedule checkpoint_;
+  SeriesSampler force_; ///< forces.csv
   std::optional<PvdSeries> pvd_;
   std::optional<CsvSeries> probes_csv_, gauges_csv_, diag_csv_, forces_csv_;
   std::optional<WallForceMeter<D>> force_meter_;

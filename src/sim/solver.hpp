@@ -21,6 +21,7 @@
 #include "boundary/wall_particle_values.hpp"
 #include "boundary/wall_particles.hpp"
 #include "core/particles.hpp"
+#include "integrate/kick_drift_kick.hpp"
 #include "integrate/ssp_runge_kutta.hpp"
 #include "integrate/time_step.hpp"
 #include "kernels/truncated_gaussian.hpp"
@@ -81,7 +82,9 @@ public:
          const SolverOptions& opt, const Vec<D>& domain_min, const Vec<D>& domain_max)
       : p_(std::move(particles)), walls_(std::move(walls)), g_(gravity), opt_(opt),
         kernel_(opt.eps), eos_(opt.rho0, opt.c0), scheme_(opt.fluid_rates()),
-        stages_(ssp_stages(opt.integrator)), domain_min_(domain_min), domain_max_(domain_max) {
+        kdk_(opt.integrator == "kdk"),
+        stages_(kdk_ ? std::span<const SspStage>(kKickDriftKickEnds) : ssp_stages(opt.integrator)),
+        domain_min_(domain_min), domain_max_(domain_max) {
     dudt_.resize(p_.size());
     drhodt_.resize(p_.size());
     for (const Wall<D>& w : walls_)
@@ -194,9 +197,23 @@ public:
     p_.vel = vel0_;
     p_.rho = rho0_;
     restore_history(step_start_);
+    if (kdk_) { // the rates the step started from; their view, of the state itself
+      dudt_ = dudt0_;
+      drhodt_ = drhodt0_;
+      carried_.acceleration = dudt_;
+      carried_.density_rate = drhodt_;
+      keep_evaluation_state();
+      view_current_ = false;
+    }
   }
   // --- parallel (src/parallel/): the subdomain of this process, null with one process --------
-  void set_domain(std::shared_ptr<parallel::SlabDomain<D>> d) { domain_ = std::move(d); }
+  void set_domain(std::shared_ptr<parallel::SlabDomain<D>> d) {
+    if (kdk_ && d)
+      throw std::invalid_argument("simulation.integrator = \"kdk\" runs on one process so far "
+                                  "(its carried rates do not migrate between processes): use "
+                                  "\"rk3\" or \"rk2\" with mpirun");
+    domain_ = std::move(d);
+  }
   const parallel::SlabDomain<D>* domain() const { return domain_.get(); }
   parallel::SlabDomain<D>* domain() { return domain_.get(); }
 
@@ -211,6 +228,7 @@ public:
 
   /// Ghosts and neighbour view of the current particles at time t (used by probes and gauges).
   const NeighborView<D>& build_view(double t) {
+    view_current_ = false; // kdk: no longer the view of the carried evaluation state
     if (opt_.wall_model == WallModel::particles) return build_view_with_wall_particles(t);
     GhostOptions go{kernel_.radius(), opt_.ghost_hydrostatic, opt_.rho0 / (opt_.c0 * opt_.c0)};
     build_ghosts(p_, wall_states(t), g_, go, ghosts_);
@@ -220,6 +238,15 @@ public:
       domain_->append_halo(wall_states(t), g_, go, ghosts_);
     }
     view_.build(p_, ghosts_, eos_, kernel_.radius());
+    return view_;
+  }
+  /// The neighbour view a step from the current state starts with, the one the series sample
+  /// at the step's start: for the Runge-Kutta schemes the view of the state itself (build_view);
+  /// for the kick-drift-kick that of the carried evaluation state, whose rates the step starts
+  /// from (the same view before and after a checkpoint).
+  const NeighborView<D>& start_view() {
+    if (!kdk_ || !rates_carried_) return build_view(t_);
+    if (!view_current_) rebuild_evaluation_view();
     return view_;
   }
   /// The fixed wall particles laid at the start (wall_model = particles; empty otherwise).
@@ -262,38 +289,21 @@ public:
   using StageObserver = std::function<void(std::size_t, const NeighborView<D>&)>;
   void set_stage_observer(StageObserver f) { stage_observer_ = std::move(f); }
 
-  /// Called after build_view at the start of each step, with the step's initial state: the
-  /// moment to sample probes at time t without an extra neighbour search.
-  using ViewHook = std::function<void(double, const NeighborView<D>&)>;
+  /// Called at the start of each step with its time t, the step dt it is about to take and the
+  /// view of its initial state: the moment to sample probes at time t without an extra neighbour
+  /// search (and to know whether an instant of a series lies inside the step).
+  using ViewHook = std::function<void(double, double, const NeighborView<D>&)>;
 
   /// Advances one time step, never beyond t_stop. Returns the dt used.
   double step(double t_stop, const ViewHook& on_initial_view = {}) {
+    if (kdk_) return step_kick_drift_kick(t_stop, on_initial_view);
     history_into(step_start_); // for return_to_step_start
     const std::uint64_t pairs_before = pairs_;
     compute_rates(t_);
     if (stage_observer_) stage_observer_(0, view_);
-    if (on_initial_view) on_initial_view(t_, view_);
-    double max_u2 = 0.0, max_a2 = 0.0; // exact in any order: the same on any thread count
-#pragma omp parallel for schedule(static) reduction(max : max_u2, max_a2)
-    for (std::size_t i = 0; i < p_.size(); ++i) {
-      max_u2 = std::max(max_u2, norm2(p_.vel[i]));
-      max_a2 = std::max(max_a2, norm2(dudt_[i]));
-    }
-    if (domain_) { // parallel: one time step for all processes, from the global maxima
-      double m[2] = {max_u2, max_a2};
-      domain_->comm().max(m);
-      max_u2 = m[0];
-      max_a2 = m[1];
-    }
-    double dt =
-        adaptive_time_step(opt_.limits, opt_.eps, opt_.c0, std::sqrt(max_u2), std::sqrt(max_a2));
-    dt = std::min(dt, opt_.dt_max);
-    // Land exactly on t_stop rather than overshoot it; avoid a tiny last step.
-    if (t_ + dt >= t_stop) {
-      dt = t_stop - t_;
-    } else if (t_ + 1.5 * dt > t_stop) {
-      dt = 0.5 * (t_stop - t_);
-    }
+    double max_u2 = 0.0;
+    const double dt = choose_dt(t_stop, max_u2);
+    if (on_initial_view) on_initial_view(t_, dt, view_);
     // The start state U^n, kept by the first stage's update as it reads it (one pass less).
     pos0_.resize(p_.size());
     vel0_.resize(p_.size());
@@ -308,56 +318,7 @@ public:
       const bool first_stage = s == 0;
       // Particle shifting, from the last stage's view, added to the step's final update.
       const bool shift = opt_.shifting > 0.0 && s + 1 == stages_.size();
-      if (shift && opt_.wall_model == WallModel::particles) {
-        // Fixed wall particles: a particle within the support of a wall moves along it only.
-        // The wall layer does not move with the fluid as a mirror image does, so the shift would
-        // lift the first row from where the pressure holds it, against gravity, at every step:
-        // energy the shift creates (docs/scheme.md 3.1). A particle nearer a wall than
-        // shifting_wall_gap dx, inside or in the surface band, also takes the part of its full
-        // shift that leads away from the wall, up to that distance: the pressure of the wall
-        // particles weakens as a particle comes closer than the lattice's dx/2 (the kernel's
-        // gradient falls off towards r = 0), so nothing else keeps the gap
-        // (docs/validation/wall-particles.md, "What draws the water onto the walls").
-        const std::vector<WallState<D>> now = wall_states(rates_time_);
-        const double reach = kernel_.radius(), gap = opt_.shifting_wall_gap * opt_.dx;
-        shifter_.compute(view_, kernel_, opt_.dx, opt_.shifting, opt_.shifting_clumping,
-                         opt_.shifting_surface, std::sqrt(max_u2), dt, shift_, shift_drho_,
-                         [&](std::size_t i, Vec<D>& dr, const Vec<D>& full) {
-                           // The walls within reach: their distance and normal (a case has
-                           // at most 64 walls and solids, io/case_file.cpp).
-                           std::array<std::pair<double, Vec<D>>, 64> near;
-                           std::size_t count = 0;
-                           for (const WallState<D>& w : now) {
-                             if (!w.solid) {
-                               const double d = w.distance(p_.pos[i]);
-                               if (d < reach && count < near.size()) near[count++] = {d, w.normal};
-                               continue;
-                             }
-                             const Vec<D> y = p_.pos[i] - w.displacement;
-                             if (!w.solid->near_box(y, reach)) continue;
-                             const SurfacePoint<D> sp = w.solid->nearest(y);
-                             if (sp.distance < reach && count < near.size())
-                               near[count++] = {sp.distance, sp.normal};
-                           }
-                           // Along every wall first, then off those nearer than the gap: a
-                           // later wall's projection would take back an earlier one's push
-                           // where two walls meet at a slant (a floor and a slope). The push
-                           // tops the part along n up to what the full shift gives, at most
-                           // the way to the gap, so two walls nearly parallel do not add up.
-                           for (std::size_t k = 0; k < count; ++k)
-                             dr -= near[k].second * dot(dr, near[k].second);
-                           for (std::size_t k = 0; k < count; ++k) {
-                             const auto& [d, n] = near[k];
-                             if (d >= gap) continue;
-                             const double want = std::clamp(dot(full, n), 0.0, gap - d);
-                             const double have = dot(dr, n);
-                             if (have < want) dr += n * (want - have);
-                           }
-                         });
-      } else if (shift) {
-        shifter_.compute(view_, kernel_, opt_.dx, opt_.shifting, opt_.shifting_clumping,
-                         opt_.shifting_surface, std::sqrt(max_u2), dt, shift_, shift_drho_);
-      }
+      if (shift) compute_shift(std::sqrt(max_u2), dt);
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < p_.size(); ++i) {
         if (first_stage) {
@@ -405,6 +366,151 @@ public:
     return dt;
   }
 
+  /// What the kick-drift-kick integrator carries from a step to the next besides the particles
+  /// (integrate/kick_drift_kick.hpp), in the particles' order: the rates of the step's end, and
+  /// the state they were evaluated at (x^{n+1}, u^{n+1/2}, rho*), whose neighbour view the next
+  /// step's start observes (the wall force meter, the probes). A checkpoint stores it, so that
+  /// a continuation is the uninterrupted run to the bit. Empty for the Runge-Kutta schemes.
+  struct Carried {
+    std::vector<Vec<D>> acceleration, position, velocity;
+    std::vector<double> density_rate, density;
+    double forcing_power = 0.0; ///< forcing_power() of the rates
+  };
+  bool carries_rates() const {
+    return kdk_;
+  }
+  const Carried& carried() const {
+    return carried_;
+  }
+  /// After restore(): the carried state of the checkpoint (its sizes those of the particles).
+  void restore_carried(Carried c) {
+    if (c.acceleration.size() != p_.size() || c.density_rate.size() != p_.size() ||
+        c.position.size() != p_.size() || c.velocity.size() != p_.size() ||
+        c.density.size() != p_.size())
+      throw std::invalid_argument("Solver::restore_carried: not one value per particle");
+    carried_ = std::move(c);
+    dudt_ = carried_.acceleration;
+    drhodt_ = carried_.density_rate;
+    forcing_power_ = carried_.forcing_power;
+    rates_time_ = t_; // the rates are those of the step's end, now
+    rates_carried_ = true;
+    view_current_ = false;
+  }
+
+private:
+  /// One kick-drift-kick step (integrate/kick_drift_kick.hpp): one right-hand side, at the end.
+  double step_kick_drift_kick(double t_stop, const ViewHook& on_initial_view) {
+    history_into(step_start_); // for return_to_step_start
+    if (!rates_carried_) {     // the first step: the rates of the initial state
+      compute_rates(t_);
+      rates_carried_ = view_current_ = true;
+      keep_evaluation_state();
+    } else if (!view_current_) {
+      rebuild_evaluation_view();
+    }
+    if (stage_observer_) stage_observer_(0, view_);
+    double max_u2 = 0.0;
+    const double dt = choose_dt(t_stop, max_u2);
+    if (on_initial_view) on_initial_view(t_, dt, view_);
+    const double h = 0.5 * dt;
+    const std::size_t n = p_.size();
+    // U^n and its rates, for a blow-up (return_to_step_start).
+    pos0_ = p_.pos;
+    vel0_ = p_.vel;
+    rho0_ = p_.rho;
+    dudt0_ = dudt_;
+    drhodt0_ = drhodt_;
+    rho_half_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.vel[i] += dudt_[i] * h;
+      p_.pos[i] += p_.vel[i] * dt;
+      rho_half_[i] = p_.rho[i] + drhodt_[i] * h;
+    }
+    // The safeguard after the drift, with the walls at t + dt, on u^{n+1/2}: its kicks reach
+    // U^(n+1) whole.
+    stage_kick_.assign(walls_.size(), Vec<D>::zero());
+    const std::vector<WallState<D>> walls_then = wall_states(t_ + dt);
+    crossings_ += reflect_crossings(p_, walls_then, &crossing_stats_, &stage_kick_);
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      safeguard_impulse_[w] += stage_kick_[w];
+    safeguard_work_ += wall_power(stage_kick_, walls_then);
+    // The state the rates are evaluated at: velocity and density predicted at t + dt with the
+    // rates of t^n (second-order accurate: the continuity equation and the dissipative terms
+    // depend on the velocity).
+    vel_half_ = p_.vel;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.vel[i] += dudt_[i] * h;
+      p_.rho[i] = rho_half_[i] + drhodt_[i] * h;
+    }
+    compute_rates(t_ + dt);
+    view_current_ = true;
+    if (stage_observer_) stage_observer_(1, view_);
+    keep_evaluation_state();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      p_.vel[i] = vel_half_[i] + dudt_[i] * h;
+      p_.rho[i] = rho_half_[i] + drhodt_[i] * h;
+    }
+    if (opt_.shifting > 0.0) {
+      compute_shift(std::sqrt(max_u2), dt);
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) {
+        p_.pos[i] += shift_[i];
+        p_.rho[i] += shift_drho_[i];
+      }
+      add_shift_energy();
+    }
+    t_ += dt;
+    dt_ = dt;
+    ++step_;
+    check_state();
+    if (step_ % kReorderInterval == 0) {
+      CellGrid<D> g;
+      g.build(p_.pos.data(), p_.size(), kernel_.radius());
+      const std::vector<std::uint32_t>& order = g.order();
+      p_.permute(order);
+      for (auto* v : {&dudt_, &carried_.position, &carried_.velocity})
+        permute_by(*v, order);
+      for (auto* v : {&drhodt_, &carried_.density})
+        permute_by(*v, order);
+      view_current_ = false; // the view's particles are in the old order
+    }
+    return dt;
+  }
+
+  /// new[k] = old[order[k]].
+  template <class T>
+  static void permute_by(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+    const std::vector<T> old = v;
+    for (std::size_t k = 0; k < order.size(); ++k)
+      v[k] = old[order[k]];
+  }
+
+  /// The state the last rates were evaluated at, kept for the next step's start and for a
+  /// checkpoint (Carried).
+  void keep_evaluation_state() {
+    carried_.position = p_.pos;
+    carried_.velocity = p_.vel;
+    carried_.density = p_.rho;
+    carried_.forcing_power = forcing_power_;
+  }
+
+  /// The neighbour view of the carried evaluation state (after a reordering or a restart): the
+  /// one the last right-hand side was computed on.
+  void rebuild_evaluation_view() {
+    std::swap(p_.pos, carried_.position);
+    std::swap(p_.vel, carried_.velocity);
+    std::swap(p_.rho, carried_.density);
+    build_view(t_);
+    std::swap(p_.pos, carried_.position);
+    std::swap(p_.vel, carried_.velocity);
+    std::swap(p_.rho, carried_.density);
+    view_current_ = true;
+  }
+
+public:
   /// Reorders the particles by cell for memory locality (a counting sort, stable).
   void reorder() {
     CellGrid<D> g;
@@ -465,6 +571,89 @@ private:
     fill_wall_particles(view_, ghosts_, count, wall_particles_, active_, walls, kernel_, g_,
                         opt_.wall_velocity);
     return view_;
+  }
+
+  /// The step from t_: the adaptive step of the rates now (scheme.md 4), never beyond t_stop
+  /// and without a tiny last one; max_u2 gets the largest squared speed.
+  double choose_dt(double t_stop, double& max_u2) const {
+    double u2 = 0.0, max_a2 = 0.0; // exact in any order: the same on any thread count
+#pragma omp parallel for schedule(static) reduction(max : u2, max_a2)
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+      u2 = std::max(u2, norm2(p_.vel[i]));
+      max_a2 = std::max(max_a2, norm2(dudt_[i]));
+    }
+    max_u2 = u2;
+    if (domain_) { // parallel: one time step for all processes, from the global maxima
+      double m[2] = {max_u2, max_a2};
+      domain_->comm().max(m);
+      max_u2 = m[0];
+      max_a2 = m[1];
+    }
+    double dt =
+        adaptive_time_step(opt_.limits, opt_.eps, opt_.c0, std::sqrt(max_u2), std::sqrt(max_a2));
+    dt = std::min(dt, opt_.dt_max);
+    // Land exactly on t_stop rather than overshoot it; avoid a tiny last step.
+    if (t_ + dt >= t_stop) {
+      dt = t_stop - t_;
+    } else if (t_ + 1.5 * dt > t_stop) {
+      dt = 0.5 * (t_stop - t_);
+    }
+    return dt;
+  }
+
+  /// The particle shift of this step (shift_, shift_drho_) from the view of its last
+  /// right-hand side, at the largest speed max_speed over a step dt.
+  void compute_shift(double max_speed, double dt) {
+    if (opt_.wall_model == WallModel::particles) {
+      // Fixed wall particles: a particle within the support of a wall moves along it only.
+      // The wall layer does not move with the fluid as a mirror image does, so the shift would
+      // lift the first row from where the pressure holds it, against gravity, at every step:
+      // energy the shift creates (docs/scheme.md 3.1). A particle nearer a wall than
+      // shifting_wall_gap dx, inside or in the surface band, also takes the part of its full
+      // shift that leads away from the wall, up to that distance: the pressure of the wall
+      // particles weakens as a particle comes closer than the lattice's dx/2 (the kernel's
+      // gradient falls off towards r = 0), so nothing else keeps the gap
+      // (docs/validation/wall-particles.md, "What draws the water onto the walls").
+      const std::vector<WallState<D>> now = wall_states(rates_time_);
+      const double reach = kernel_.radius(), gap = opt_.shifting_wall_gap * opt_.dx;
+      shifter_.compute(view_, kernel_, opt_.dx, opt_.shifting, opt_.shifting_clumping,
+                       opt_.shifting_surface, max_speed, dt, shift_, shift_drho_,
+                       [&](std::size_t i, Vec<D>& dr, const Vec<D>& full) {
+                         // The walls within reach: their distance and normal (a case has
+                         // at most 64 walls and solids, io/case_file.cpp).
+                         std::array<std::pair<double, Vec<D>>, 64> near;
+                         std::size_t count = 0;
+                         for (const WallState<D>& w : now) {
+                           if (!w.solid) {
+                             const double d = w.distance(p_.pos[i]);
+                             if (d < reach && count < near.size()) near[count++] = {d, w.normal};
+                             continue;
+                           }
+                           const Vec<D> y = p_.pos[i] - w.displacement;
+                           if (!w.solid->near_box(y, reach)) continue;
+                           const SurfacePoint<D> sp = w.solid->nearest(y);
+                           if (sp.distance < reach && count < near.size())
+                             near[count++] = {sp.distance, sp.normal};
+                         }
+                         // Along every wall first, then off those nearer than the gap: a
+                         // later wall's projection would take back an earlier one's push
+                         // where two walls meet at a slant (a floor and a slope). The push
+                         // tops the part along n up to what the full shift gives, at most
+                         // the way to the gap, so two walls nearly parallel do not add up.
+                         for (std::size_t k = 0; k < count; ++k)
+                           dr -= near[k].second * dot(dr, near[k].second);
+                         for (std::size_t k = 0; k < count; ++k) {
+                           const auto& [d, n] = near[k];
+                           if (d >= gap) continue;
+                           const double want = std::clamp(dot(full, n), 0.0, gap - d);
+                           const double have = dot(dr, n);
+                           if (have < want) dr += n * (want - have);
+                         }
+                       });
+    } else {
+      shifter_.compute(view_, kernel_, opt_.dx, opt_.shifting, opt_.shifting_clumping,
+                       opt_.shifting_surface, max_speed, dt, shift_, shift_drho_);
+    }
   }
 
   /// Time (in units of dt after t^n) of the state produced by stage s: every Shu-Osher stage of
@@ -540,6 +729,7 @@ private:
   TruncatedGaussian<D> kernel_;
   TaitEos eos_;
   FluidRatesOptions scheme_; ///< built once from opt_
+  bool kdk_ = false;         ///< the kick-drift-kick integrator (else Runge-Kutta)
   std::span<const SspStage> stages_;
   Vec<D> domain_min_, domain_max_;
 
@@ -547,8 +737,11 @@ private:
   WallParticles<D> wall_particles_;
   std::vector<std::uint32_t> active_; ///< the wall particles among the ghosts, in ghost order
   NeighborView<D> view_;
-  std::vector<Vec<D>> dudt_, dudt_free_, pos0_, vel0_;
-  std::vector<double> drhodt_, rho0_;
+  std::vector<Vec<D>> dudt_, dudt_free_, pos0_, vel0_, dudt0_, vel_half_;
+  std::vector<double> drhodt_, rho0_, drhodt0_, rho_half_;
+  bool rates_carried_ = false; ///< kdk: dudt_, drhodt_ hold the rates the next step starts from
+  bool view_current_ = false;  ///< kdk: view_ is that of the carried evaluation state
+  Carried carried_;
   ParticleShift<D> shifter_;
   std::vector<Vec<D>> shift_;
   std::vector<double> shift_drho_;

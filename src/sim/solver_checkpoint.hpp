@@ -93,6 +93,14 @@ void save_solver(CheckpointWriter& w, const Solver<D>& s, const ParticleSet<D>& 
   particles.for_each_named_field([&w](const char* name, const auto& v) {
     detail::put_field<D>(w, std::string("particles.") + name, v);
   });
+  if (s.carries_rates()) { // kick-drift-kick: what the next step starts from (one process)
+    detail::put_field<D>(w, "kdk.acceleration", s.acceleration());
+    detail::put_field<D>(w, "kdk.density_rate", s.density_rate());
+    detail::put_field<D>(w, "kdk.position", s.carried().position);
+    detail::put_field<D>(w, "kdk.velocity", s.carried().velocity);
+    detail::put_field<D>(w, "kdk.density", s.carried().density);
+    w.put("kdk.forcing_power", s.carried().forcing_power);
+  }
   std::string names;
   for (const auto& wall : s.walls())
     names += wall.name + "\n";
@@ -192,6 +200,18 @@ template <int D> void restore_solver(const CheckpointReader& r, Solver<D>& s) {
     parallel::local_share<D>(h, dom->comm());
   }
   s.restore(std::move(p), h);
+  // Kick-drift-kick: the rates and evaluation state the next step starts from. A checkpoint of
+  // a Runge-Kutta run has none: the continuation starts from the rates of the state itself.
+  if (s.carries_rates() && r.has("kdk.acceleration")) {
+    typename Solver<D>::Carried c;
+    detail::get_field<D>(r, "kdk.acceleration", n, c.acceleration);
+    detail::get_field<D>(r, "kdk.density_rate", n, c.density_rate);
+    detail::get_field<D>(r, "kdk.position", n, c.position);
+    detail::get_field<D>(r, "kdk.velocity", n, c.velocity);
+    detail::get_field<D>(r, "kdk.density", n, c.density);
+    c.forcing_power = r.f64_scalar("kdk.forcing_power");
+    s.restore_carried(std::move(c));
+  }
 }
 
 } // namespace houle

@@ -185,10 +185,19 @@ def check_targets(rows, targets):
     return made, misses
 
 
+# Figures that are fractions near zero (a wavelength's error, the decay per wavelength, the
+# reflection coefficient): a relative difference of two of them is ill-conditioned (err_t of
+# -1.8e-3 changed by 2e-5 is "1.2 %"), so they are compared absolutely, to COMPARE_FLOOR: 0.1 %,
+# 15-50 times below the targets they are checked against (1.5 % of the wavelength, 2 % decay per
+# wavelength, K_r 5 %). Measured between 1 and 2 processes (quick mode, 1.25 Hz): 2e-5 to 4e-4.
+COMPARE_FLOOR = 1e-3
+
+
 def compare_tables(rows, other_dir, tolerance):
     """Exits 1 unless every figure of `rows` equals that of other_dir/summary.json to `tolerance`
-    relative (a run on several processes against the serial one: they differ by round-off,
-    which SPH amplifies over the run, docs/cluster.md)."""
+    relative, or to COMPARE_FLOOR absolute for the fractions near zero (err_*, decay, kr_*): a run
+    on several processes against the serial one (they differ by round-off, which SPH amplifies
+    over the run, docs/cluster.md)."""
     other = {r["f"]: r["row"] for r in json.loads((other_dir / "summary.json").read_text())}
     worst, bad = 0.0, []
     for r in rows:
@@ -203,12 +212,17 @@ def compare_tables(rows, other_dir, tolerance):
             if w is None:
                 bad.append(f"f = {r['f']:.2f} Hz: {k} is missing in {other_dir}")
                 continue
+            fraction = k.startswith(("err_", "kr_")) or k == "decay"
             d = abs(v - w) / max(abs(w), 1e-12)
+            if fraction:  # absolute, in units of the tolerance's scale
+                d = abs(v - w) * tolerance / COMPARE_FLOOR
             worst = max(worst, d)
-            print(f"  f = {r['f']:.2f} Hz  {k:10s} {v:+.6e} vs {w:+.6e}  relative {d:.1e}")
+            how = "absolute" if fraction else "relative"
+            print(f"  f = {r['f']:.2f} Hz  {k:10s} {v:+.6e} vs {w:+.6e}  {how} {abs(v - w) if fraction else d:.1e}")
             if not d <= tolerance:
                 bad.append(f"f = {r['f']:.2f} Hz: {k} differs by {d:.1e}")
-    print(f"against {other_dir}: largest relative difference {worst:.1e} (tolerance {tolerance:g})")
+    print(f"against {other_dir}: largest difference {worst:.1e} of the tolerance's scale "
+          f"(tolerance {tolerance:g} relative, {COMPARE_FLOOR:g} absolute for err_*, decay, kr_*)")
     if bad:
         sys.exit("; ".join(bad))
 
