@@ -181,7 +181,7 @@ TEST(IntegratorOrder, StandingWaveConvergesAtTheNominalOrder) {
     print_orders((std::string("2D standing wave, ") + integrator).c_str(), e);
     // Measured: RK2 1.991 1.989 1.994, RK3 3.065 3.032 2.987, KDK 1.965 2.013 2.014 (errors
     // 1.8e-8 to 2.9e-10 m, 1.4e-9 to 2.6e-12 m, 4.5e-8 to 7.0e-10 m; KDK evaluated at u^{n+1/2}
-    // instead of the predicted u* was first order here). Allowed: within 0.15 of the nominal order.
+    // instead of the predicted u*: 1.016 1.006 1.003, errors 1.5e-6 to 1.8e-7 m). Allowed: within 0.15 of the nominal order.
     // (Without the density flux: RK2 2.088 1.989 1.983, RK3 3.022 3.020 3.031. With it, from dt
     // = 2.5e-4 s, RK3 gives 3.02 2.90 2.40: below errors of 1e-12 m another non-smooth term shows,
     // most likely the kink of c_ij = max(c_i, c_j). With a = 1 cm pairs reach the cut-off again and
