@@ -202,6 +202,9 @@ if(HOULE_BUILD_TESTS)
   # The readings of the dam-break impact driver (arrival, first-impact peaks, quasi-steady
   # pressure, ratios) on synthetic runs whose answer is known.
   houle_pytest(dam_break_impact theory)
+  # The side-by-side timing of houle_tools.bench.compare with stand-ins for the two programs:
+  # the alternation and the arguments each gets (no time is asserted).
+  houle_pytest(bench_compare interface)
   set_tests_properties(python.vtk_reads_output PROPERTIES
     SKIP_REGULAR_EXPRESSION "VTK's Python bindings .* are not installed")
   if(MPI_CXX_FOUND)

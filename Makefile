@@ -110,10 +110,13 @@ test-asan: deps
 	  ctest --output-on-failure -j $(JOBS) $(ASAN_CTEST_ARGS)
 # houle against DualSPHysics on its own 2D dam break (docs/performance.md): 0.1 s on 2 threads,
 # about 20 min of both cores before the optimisations; BENCH_COMPARE_ARGS=--quick runs 0.005 s.
+# Then its 3D dam break with the column (bench/dambreak_3d_large.toml, 0.01 s). Side by side with
+# a DualSPHysics binary: houle_tools.bench.compare --dsph BIN --dsph-case PREFIX (the docs).
 .PHONY: bench-compare
 BENCH_COMPARE_ARGS ?=
 bench-compare: build
 	$(PY) houle_tools.bench.compare --houle $(HOULE) $(BENCH_COMPARE_ARGS)
+	$(PY) houle_tools.bench.compare --houle $(HOULE) --case 3d $(BENCH_COMPARE_ARGS)
 
 # Scaling across processes (docs/performance.md, "Across processes (MPI)"): strong and weak
 # scaling of the 2D dam break on 1-2 processes x 1-2 threads, the halo traffic, an MPI ping-pong,
