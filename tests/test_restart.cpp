@@ -116,6 +116,9 @@ TEST(Restart, KickDriftKickContinuesBitForBit) {
        "output.probe_interval=0.00025", "output.diagnostics_interval=0.0001",
        "probe.3.point=[0.0, 0.1]", "simulation.integrator=\"kdk\"", "output.forces=true"});
   check_bitwise_restart(c, 23);
+  // Interrupted before its first step: a checkpoint with no carried rates yet, which the
+  // continuation computes.
+  check_bitwise_restart(c, 0);
   // A moving paddle and a damping zone: the walls' work and the damping's removal at the restart
   // instant come from the carried rates' time and forcing power.
   const CaseConfig flume = test::shipped_case(

@@ -94,9 +94,9 @@ MemoryEstimate estimate_memory(const CaseConfig& c, int processes) {
   e.snapshots = static_cast<std::uint64_t>(whole) + 1 + (t_end > whole * interval * (1 + 1e-9));
   e.snapshot_bytes = n * snapshot_bytes_per_particle(o);
   // A checkpoint: 52 B per particle in 2D, 68 in 3D (docs/running.md, "Checkpoint files"), and
-  // the kick-drift-kick's carried rates and evaluation state, 7 doubles in 2D, 10 in 3D.
+  // the kick-drift-kick's carried rates and evaluation state, 8 doubles in 2D, 11 in 3D.
   e.checkpoint_bytes =
-      n * ((two ? 52.0 : 68.0) + (c.simulation.integrator == "kdk" ? (two ? 56.0 : 80.0) : 0.0));
+      n * ((two ? 52.0 : 68.0) + (c.simulation.integrator == "kdk" ? (two ? 64.0 : 88.0) : 0.0));
   const std::uint64_t written =
       o.checkpoint_interval > 0.0
           ? static_cast<std::uint64_t>(std::floor(t_end / o.checkpoint_interval)) + 1

@@ -177,6 +177,9 @@ public:
       throw std::invalid_argument("Solver::restore: particle or wall count differs");
     p_ = std::move(particles);
     restore_history(h);
+    // kdk: the rates of this state are not known until restore_carried() gives them (a
+    // checkpoint of a Runge-Kutta run has none: the first step computes them).
+    rates_carried_ = view_current_ = false;
   }
 
   /// After a BlowUp of step(): 1 for every particle that failed the check of the state (a value
@@ -200,6 +203,8 @@ public:
     if (kdk_) { // the rates the step started from; their view, of the state itself
       dudt_ = dudt0_;
       drhodt_ = drhodt0_;
+      forcing_power_ = forcing_power0_;
+      rates_time_ = t_;
       carried_.acceleration = dudt_;
       carried_.density_rate = drhodt_;
       keep_evaluation_state();
@@ -368,7 +373,7 @@ public:
 
   /// What the kick-drift-kick integrator carries from a step to the next besides the particles
   /// (integrate/kick_drift_kick.hpp), in the particles' order: the rates of the step's end, and
-  /// the state they were evaluated at (x^{n+1}, u^{n+1/2}, rho*), whose neighbour view the next
+  /// the state they were evaluated at (x^{n+1}, u*, rho*), whose neighbour view the next
   /// step's start observes (the wall force meter, the probes). A checkpoint stores it, so that
   /// a continuation is the uninterrupted run to the bit. Empty for the Runge-Kutta schemes.
   struct Carried {
@@ -376,8 +381,10 @@ public:
     std::vector<double> density_rate, density;
     double forcing_power = 0.0; ///< forcing_power() of the rates
   };
+  /// Whether there are carried rates to checkpoint: kick-drift-kick, and a step has computed
+  /// them (a checkpoint before the first step has none; the continuation computes them).
   bool carries_rates() const {
-    return kdk_;
+    return kdk_ && rates_carried_;
   }
   const Carried& carried() const {
     return carried_;
@@ -419,6 +426,7 @@ private:
     vel0_ = p_.vel;
     rho0_ = p_.rho;
     dudt0_ = dudt_;
+    forcing_power0_ = forcing_power_;
     drhodt0_ = drhodt_;
     rho_half_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -461,6 +469,13 @@ private:
         p_.rho[i] += shift_drho_[i];
       }
       add_shift_energy();
+      // The safeguard again after the shift, as RK's after its last (shifted) update: a
+      // particle shifted behind a wall is put back at once, not at the next drift.
+      stage_kick_.assign(walls_.size(), Vec<D>::zero());
+      crossings_ += reflect_crossings(p_, walls_then, &crossing_stats_, &stage_kick_);
+      for (std::size_t w = 0; w < walls_.size(); ++w)
+        safeguard_impulse_[w] += stage_kick_[w];
+      safeguard_work_ += wall_power(stage_kick_, walls_then);
     }
     t_ += dt;
     dt_ = dt;
@@ -747,7 +762,7 @@ private:
   std::vector<double> shift_drho_;
   CrossingStats crossing_stats_;
   std::vector<Vec<D>> safeguard_impulse_, stage_kick_;
-  double safeguard_work_ = 0.0, forcing_power_ = 0.0, rates_time_ = 0.0;
+  double safeguard_work_ = 0.0, forcing_power_ = 0.0, rates_time_ = 0.0, forcing_power0_ = 0.0;
   std::array<double, 2> shift_energy_{};
   History step_start_; ///< the history at the start of the current step
 

@@ -202,7 +202,7 @@ template <int D> void restore_solver(const CheckpointReader& r, Solver<D>& s) {
   s.restore(std::move(p), h);
   // Kick-drift-kick: the rates and evaluation state the next step starts from. A checkpoint of
   // a Runge-Kutta run has none: the continuation starts from the rates of the state itself.
-  if (s.carries_rates() && r.has("kdk.acceleration")) {
+  if (s.options().integrator == "kdk" && r.has("kdk.acceleration")) {
     typename Solver<D>::Carried c;
     detail::get_field<D>(r, "kdk.acceleration", n, c.acceleration);
     detail::get_field<D>(r, "kdk.density_rate", n, c.density_rate);
