@@ -9,6 +9,16 @@
 
 namespace houle {
 
+/// Reorders one per-particle array so that new[k] = old[order[k]] (the permutation of
+/// ParticleSet::permute, for arrays kept beside the particles).
+template <class T> void permute_values(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+  const std::vector<T> old = v;
+  const std::size_t n = order.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k)
+    v[k] = old[order[k]];
+}
+
 template <int D> struct ParticleSet {
   std::vector<Vec<D>> pos;       ///< position (m), double precision
   std::vector<Vec<D>> vel;       ///< velocity (m/s)
@@ -33,13 +43,7 @@ template <int D> struct ParticleSet {
 
   /// Reorders all fields so that new[k] = old[order[k]].
   void permute(const std::vector<std::uint32_t>& order) {
-    for_each_field([&order](auto& v) {
-      const auto old = v;
-      const std::size_t n = order.size();
-#pragma omp parallel for schedule(static)
-      for (std::size_t k = 0; k < n; ++k)
-        v[k] = old[order[k]];
-    });
+    for_each_field([&order](auto& v) { permute_values(v, order); });
   }
 
   void push_back(const Vec<D>& x, const Vec<D>& u, double density, double m) {

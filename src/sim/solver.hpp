@@ -205,8 +205,6 @@ public:
       drhodt_ = drhodt0_;
       forcing_power_ = forcing_power0_;
       rates_time_ = t_;
-      carried_.acceleration = dudt_;
-      carried_.density_rate = drhodt_;
       keep_evaluation_state();
       view_current_ = false;
     }
@@ -345,19 +343,9 @@ public:
       if (shift) add_shift_energy();
       // Wall positions at the end of this stage: t + dt for the first two RK3 stages' updates
       // (the third lands at t + dt as well).
-      stage_kick_.assign(walls_.size(), Vec<D>::zero());
-      const std::vector<WallState<D>> walls_then = wall_states(t_ + stage_end_offset(s) * dt);
-      crossings_ += reflect_crossings(p_, walls_then, &crossing_stats_, &stage_kick_);
-      // parallel: the safeguard's momentum of all processes, so that safeguard_impulse_ is
-      // global, the same on every process (a checkpoint stores it as it is).
-      if (domain_) parallel::sum_over_processes(domain_->comm(), stage_kick_);
       // A kick after stage s reaches U^(n+1) with the weight prod_{k > s} (1 - alpha_k).
-      const double carried = ssp_stage_weight(stages_, s) / (1.0 - st.alpha);
-      for (std::size_t w = 0; w < walls_.size(); ++w)
-        safeguard_impulse_[w] += stage_kick_[w] * carried;
-      // The kicks' work, J . u_w, the exact kinetic energy of a reflection off a wall moving at
-      // u_w (0 at a fixed wall), carried to U^(n+1) with the same weight (first order in the kick).
-      safeguard_work_ += wall_power(stage_kick_, walls_then) * carried;
+      safeguard(wall_states(t_ + stage_end_offset(s) * dt),
+                ssp_stage_weight(stages_, s) / (1.0 - st.alpha));
     }
     t_ += dt;
     dt_ = dt;
@@ -377,8 +365,12 @@ public:
   /// step's start observes (the wall force meter, the probes). A checkpoint stores it, so that
   /// a continuation is the uninterrupted run to the bit. Empty for the Runge-Kutta schemes.
   struct Carried {
-    std::vector<Vec<D>> acceleration, position, velocity;
-    std::vector<double> density_rate, density;
+    /// The rates (read by restore_carried into acceleration() and density_rate(), which hold
+    /// them while the run goes on: empty here after that).
+    std::vector<Vec<D>> acceleration;
+    std::vector<double> density_rate;
+    std::vector<Vec<D>> position, velocity;
+    std::vector<double> density;
     double forcing_power = 0.0; ///< forcing_power() of the rates
   };
   /// Whether there are carried rates to checkpoint: kick-drift-kick, and a step has computed
@@ -395,9 +387,11 @@ public:
         c.position.size() != p_.size() || c.velocity.size() != p_.size() ||
         c.density.size() != p_.size())
       throw std::invalid_argument("Solver::restore_carried: not one value per particle");
+    dudt_ = std::move(c.acceleration);
+    drhodt_ = std::move(c.density_rate);
     carried_ = std::move(c);
-    dudt_ = carried_.acceleration;
-    drhodt_ = carried_.density_rate;
+    carried_.acceleration.clear();
+    carried_.density_rate.clear();
     forcing_power_ = carried_.forcing_power;
     rates_time_ = t_; // the rates are those of the step's end, now
     rates_carried_ = true;
@@ -437,12 +431,8 @@ private:
     }
     // The safeguard after the drift, with the walls at t + dt, on u^{n+1/2}: its kicks reach
     // U^(n+1) whole.
-    stage_kick_.assign(walls_.size(), Vec<D>::zero());
     const std::vector<WallState<D>> walls_then = wall_states(t_ + dt);
-    crossings_ += reflect_crossings(p_, walls_then, &crossing_stats_, &stage_kick_);
-    for (std::size_t w = 0; w < walls_.size(); ++w)
-      safeguard_impulse_[w] += stage_kick_[w];
-    safeguard_work_ += wall_power(stage_kick_, walls_then);
+    safeguard(walls_then, 1.0);
     // The state the rates are evaluated at: velocity and density predicted at t + dt with the
     // rates of t^n (second-order accurate: the continuity equation and the dissipative terms
     // depend on the velocity).
@@ -471,36 +461,30 @@ private:
       add_shift_energy();
       // The safeguard again after the shift, as RK's after its last (shifted) update: a
       // particle shifted behind a wall is put back at once, not at the next drift.
-      stage_kick_.assign(walls_.size(), Vec<D>::zero());
-      crossings_ += reflect_crossings(p_, walls_then, &crossing_stats_, &stage_kick_);
-      for (std::size_t w = 0; w < walls_.size(); ++w)
-        safeguard_impulse_[w] += stage_kick_[w];
-      safeguard_work_ += wall_power(stage_kick_, walls_then);
+      safeguard(walls_then, 1.0);
     }
     t_ += dt;
     dt_ = dt;
     ++step_;
     check_state();
-    if (step_ % kReorderInterval == 0) {
-      CellGrid<D> g;
-      g.build(p_.pos.data(), p_.size(), kernel_.radius());
-      const std::vector<std::uint32_t>& order = g.order();
-      p_.permute(order);
-      for (auto* v : {&dudt_, &carried_.position, &carried_.velocity})
-        permute_by(*v, order);
-      for (auto* v : {&drhodt_, &carried_.density})
-        permute_by(*v, order);
-      view_current_ = false; // the view's particles are in the old order
-    }
+    if (step_ % kReorderInterval == 0) reorder();
     return dt;
   }
 
-  /// new[k] = old[order[k]].
-  template <class T>
-  static void permute_by(std::vector<T>& v, const std::vector<std::uint32_t>& order) {
-    const std::vector<T> old = v;
-    for (std::size_t k = 0; k < order.size(); ++k)
-      v[k] = old[order[k]];
+  /// The wall safeguard on the particles now, the walls as `walls` (boundary/ghosts.hpp): its
+  /// kicks' momentum and work added to the walls' with the weight `carried` with which they
+  /// reach U^(n+1).
+  void safeguard(const std::vector<WallState<D>>& walls, double carried) {
+    stage_kick_.assign(walls_.size(), Vec<D>::zero());
+    crossings_ += reflect_crossings(p_, walls, &crossing_stats_, &stage_kick_);
+    // parallel: the safeguard's momentum of all processes, so that safeguard_impulse_ is
+    // global, the same on every process (a checkpoint stores it as it is).
+    if (domain_) parallel::sum_over_processes(domain_->comm(), stage_kick_);
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      safeguard_impulse_[w] += stage_kick_[w] * carried;
+    // The kicks' work, J . u_w, the exact kinetic energy of a reflection off a wall moving at
+    // u_w (0 at a fixed wall), carried to U^(n+1) with the same weight (first order in the kick).
+    safeguard_work_ += wall_power(stage_kick_, walls) * carried;
   }
 
   /// The state the last rates were evaluated at, kept for the next step's start and for a
@@ -531,6 +515,13 @@ public:
     CellGrid<D> g;
     g.build(p_.pos.data(), p_.size(), kernel_.radius());
     p_.permute(g.order());
+    if (kdk_) { // the carried rates and evaluation state follow their particles
+      for (auto* v : {&dudt_, &carried_.position, &carried_.velocity})
+        permute_values(*v, g.order());
+      for (auto* v : {&drhodt_, &carried_.density})
+        permute_values(*v, g.order());
+      view_current_ = false; // the view's particles are in the old order
+    }
   }
 
 private:
